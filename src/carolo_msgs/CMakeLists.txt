@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.10)
+project(carolo_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
+add_message_files(FILES RoadLine.msg Road.msg Contact.msg Contacts.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)

@@ -1,0 +1,2 @@
+Header header                  # frame_id world
+Contact[] contacts

@@ -1,0 +1,27 @@
+"""Runs every rostest launch file `src/<pkg>/test/*.test` as its own test case.
+
+Each rostest spawns its own master on a free port (rostest's default), so tests never share a
+master. `rostest <pkg> <file>.test` runs one of them alone.
+"""
+from __future__ import annotations
+
+import subprocess
+from pathlib import Path
+
+import pytest
+from conftest import WS, require_devel
+
+TEST_FILES = sorted((WS / "src").glob("*/test/*.test"))
+
+
+@pytest.mark.parametrize("launch", TEST_FILES, ids=[f"{p.parent.parent.name}/{p.name}" for p in TEST_FILES])
+def test_rostest(launch: Path) -> None:
+    require_devel()
+    pkg = launch.parent.parent.name
+    proc = subprocess.run(
+        ["rostest", "--text", pkg, launch.name],
+        cwd=WS, capture_output=True, text=True, timeout=900,
+    )
+    out = proc.stdout[-6000:] + "\n" + proc.stderr[-3000:]
+    assert proc.returncode == 0, f"rostest {pkg} {launch.name} failed:\n{out}"
+    assert "FAILURE" not in proc.stdout.split("SUMMARY")[-1], out

@@ -1,0 +1,18 @@
+# Source this file: sets up the workspace environment for building or running.
+# Usage: source tools/env.sh [build|run]
+# build: /usr/bin first on PATH (Debian's ament-flavoured pluginlib CMake needs /usr/bin/python3).
+# run:   the workspace's devel space, then the .venv (pybullet, xacro) ahead of the system.
+_ws="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export CAROLO_WS="$_ws"
+export PATH="/usr/bin:/bin:$PATH"
+export ROS_PYTHON_VERSION=3
+export ROS_LOG_DIR="${ROS_LOG_DIR:-$_ws/logs/ros}"
+export PYTHONDONTWRITEBYTECODE=1
+if [ "${1:-run}" = "run" ]; then
+  if [ -f "$_ws/devel/setup.bash" ]; then
+    # shellcheck disable=SC1091
+    source "$_ws/devel/setup.bash"
+  fi
+  export PATH="$_ws/.venv/bin:$PATH"
+fi
+unset _ws
