@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Runs a command in the environment of a private build made by tools/build_private.sh NAME.
+set -eo pipefail
+ws="$(cd "$(dirname "$0")/.." && pwd)"
+name="$1"; shift
+# shellcheck disable=SC1091
+source "$ws/tools/env.sh" build
+# shellcheck disable=SC1091
+source "/tmp/carolo_$name/devel/setup.bash"
+export PATH="$ws/.venv/bin:$PATH"
+export ROS_LOG_DIR="/tmp/carolo_$name/ros_logs"
+exec "$@"
