@@ -14,5 +14,9 @@ if [ "${1:-run}" = "run" ]; then
     source "$_ws/devel/setup.bash"
   fi
   export PATH="$_ws/.venv/bin:$PATH"
+  # nodes run by /usr/bin/python3 (catkin's shebangs) see the .venv's packages too
+  for _sp in "$_ws"/.venv/lib/python3*/site-packages; do
+    [ -d "$_sp" ] && export PYTHONPATH="$PYTHONPATH:$_sp"
+  done
 fi
 unset _ws

@@ -8,5 +8,6 @@ source "$ws/tools/env.sh" build
 # shellcheck disable=SC1091
 source "/tmp/carolo_$name/devel/setup.bash"
 export PATH="$ws/.venv/bin:$PATH"
+for sp in "$ws"/.venv/lib/python3*/site-packages; do export PYTHONPATH="$PYTHONPATH:$sp"; done
 export ROS_LOG_DIR="/tmp/carolo_$name/ros_logs"
 exec "$@"

@@ -1,0 +1,321 @@
+"""ROS glue of the simulator: parameters in, sensor topics, /clock, tf and ground truth out."""
+from __future__ import annotations
+
+import math
+import threading
+import time
+from typing import Any
+
+import numpy as np
+import rospy
+import tf2_ros
+from geometry_msgs.msg import Point, TransformStamped, Twist
+from nav_msgs.msg import Odometry
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import CameraInfo, Image, Imu, JointState, LaserScan
+from std_msgs.msg import ColorRGBA, Float64
+from visualization_msgs.msg import Marker, MarkerArray
+
+from carolo_msgs.msg import Contact, Contacts
+from carolo_sim.camera import CameraRenderer, PinholeCamera, RoadTexture
+from carolo_sim.config import RobotConfig, load_robot_config, parse_robot_config
+from carolo_sim.geometry import matrix_to_quat, yaw_to_quat
+from carolo_sim.scheduler import RateSchedule
+from carolo_sim.track import Scenario, load_scenario
+from carolo_sim.world import SimWorld
+
+RTF_LOG_PERIOD = 10.0  # s of sim time between achieved real-time-factor reports
+
+
+def merge(base: dict, over: dict) -> dict:
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def stamp(t: float) -> rospy.Time:
+    return rospy.Time.from_sec(t)
+
+
+class SimulatorNode:
+    def __init__(self) -> None:
+        scenario_ref = rospy.get_param("~scenario", "default")
+        config_path = rospy.get_param("~robot_config", "")
+        overrides = rospy.get_param("~config_overrides", {}) or {}
+        self.rtf = float(rospy.get_param("~real_time_factor", 1.0))
+        self.duration = float(rospy.get_param("~duration", 0.0))
+        self.publish_odom_tf = bool(rospy.get_param("~publish_odom_tf", False))
+        self.camera_enabled = bool(rospy.get_param("~camera_enabled", True))
+        self.odom_frame = rospy.get_param("~odom_frame", "odom")
+        self.base_frame = rospy.get_param("~base_frame", "base_footprint")
+        seed = int(rospy.get_param("~seed", 0))
+        dt = float(rospy.get_param("~physics_dt", 0.005))
+        if self.rtf < 0 or not math.isfinite(self.rtf):
+            raise ValueError(f"~real_time_factor must be >= 0 (0 = as fast as possible), got {self.rtf}")
+        if not 0.0005 <= dt <= 0.02:
+            raise ValueError(f"~physics_dt must be within [0.0005, 0.02] s, got {dt}")
+        self.scenario: Scenario = load_scenario(scenario_ref)
+        self.cfg: RobotConfig = self._config(config_path, overrides)
+        urdf = rospy.get_param("robot_description", "")
+        if not urdf:
+            raise ValueError("parameter 'robot_description' is empty: launch carolo_description first")
+        self.world = SimWorld(self.scenario, self.cfg, urdf, seed=seed, dt=dt)
+        self.lock = threading.Lock()
+        self._setup_camera(seed)
+        self._setup_publishers()
+        rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=5, tcp_nodelay=True)
+        c = self.cfg
+        self.sched = {
+            "clock": RateSchedule(float(rospy.get_param("~clock_rate", 200.0))),
+            "scan": RateSchedule(c.lidar.rate),
+            "camera": RateSchedule(c.camera.rate if self.camera_enabled else 0.0),
+            "imu": RateSchedule(c.imu.rate),
+            "odom": RateSchedule(c.encoder.rate),
+            "gt": RateSchedule(float(rospy.get_param("~ground_truth_rate", 50.0))),
+        }
+        rospy.set_param("~course/length", float(self.scenario.track.length))
+        rospy.set_param("~course/source", self.scenario.source)
+        self.achieved_rtf = 0.0
+
+    @staticmethod
+    def _config(path: str, overrides: dict[str, Any]) -> RobotConfig:
+        base = {}
+        if path:
+            import yaml
+            try:
+                with open(path) as f:
+                    base = yaml.safe_load(f) or {}
+            except FileNotFoundError as e:
+                raise ValueError(f"~robot_config: file not found: {path}") from e
+            load_robot_config(path)  # validates with file/field names
+        return parse_robot_config(merge(base, overrides), path or "<defaults>")
+
+    def _setup_camera(self, seed: int) -> None:
+        c, g = self.cfg.camera, self.cfg.geometry
+        self.pinhole = PinholeCamera(c.width, c.height, c.hfov)
+        self.renderer = None
+        if self.camera_enabled:
+            tex = RoadTexture(self.scenario.track, c.texture_resolution)
+            self.renderer = CameraRenderer(self.pinhole, tex, c.noise_sigma, seed + 1, g.base_radius,
+                                           g.base_z + g.base_height)
+        K = self.pinhole.K
+        info = CameraInfo()
+        info.header.frame_id = "camera_optical_frame"
+        info.width, info.height = c.width, c.height
+        info.distortion_model = "plumb_bob"
+        info.D = [0.0] * 5
+        info.K = K.flatten().tolist()
+        info.R = [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0]
+        info.P = [K[0, 0], 0, K[0, 2], 0, 0, K[1, 1], K[1, 2], 0, 0, 0, 1, 0]
+        self.camera_info = info
+
+    def _setup_publishers(self) -> None:
+        def pub(name: str, typ: type, q: int = 5, latch: bool = False) -> rospy.Publisher:
+            return rospy.Publisher(name, typ, queue_size=q, tcp_nodelay=True, latch=latch)
+
+        self.pub_clock = pub("/clock", Clock, 20)
+        self.pub_scan = pub("scan", LaserScan)
+        self.pub_image = pub("camera/image_raw", Image, 2)
+        self.pub_info = pub("camera/camera_info", CameraInfo)
+        self.pub_imu = pub("imu/data", Imu, 20)
+        self.pub_odom = pub("encoder_odom", Odometry, 10)
+        self.pub_joints = pub("joint_states", JointState, 10)
+        self.pub_gt = pub("ground_truth/odom", Odometry, 10)
+        self.pub_contacts = pub("ground_truth/contacts", Contacts, 10)
+        self.pub_rtf = pub("~real_time_factor", Float64, 1)
+        self.pub_course = pub("ground_truth/course", MarkerArray, 1, latch=True)
+        self.tf = tf2_ros.TransformBroadcaster()
+
+    def _on_cmd_vel(self, msg: Twist) -> None:
+        v, w = msg.linear.x, msg.angular.z
+        if not (math.isfinite(v) and math.isfinite(w)):
+            rospy.logwarn_throttle(2.0, f"cmd_vel: ignoring a non-finite command (v={v}, w={w})")
+            return
+        with self.lock:
+            self.world.command(v, w)
+
+    # -- main loop --------------------------------------------------------------------------
+    def run(self) -> None:
+        self.pub_course.publish(self.course_markers())
+        w = self.world
+        wall0 = time.monotonic()
+        log_wall, log_sim = wall0, 0.0
+        while not rospy.is_shutdown():
+            with self.lock:
+                w.step()
+            t = w.t
+            self._publish_due(t)
+            if self.rtf > 0:
+                ahead = t / self.rtf - (time.monotonic() - wall0)
+                if ahead > 0:
+                    time.sleep(ahead)
+            if t - log_sim >= RTF_LOG_PERIOD:
+                now = time.monotonic()
+                self.achieved_rtf = (t - log_sim) / max(now - log_wall, 1e-9)
+                rospy.loginfo(f"simulator: t={t:.1f} s, achieved real-time factor {self.achieved_rtf:.2f}")
+                self.pub_rtf.publish(Float64(self.achieved_rtf))
+                log_wall, log_sim = now, t
+            if self.duration > 0 and t >= self.duration:
+                rospy.loginfo(f"simulator: duration {self.duration} s reached")
+                break
+
+    def _publish_due(self, t: float) -> None:
+        s = self.sched
+        if s["clock"].due(t):
+            self.pub_clock.publish(Clock(clock=stamp(t)))
+        if s["odom"].due(t):
+            self._publish_odometry(t)
+        if s["imu"].due(t):
+            self._publish_imu(t)
+        if s["gt"].due(t):
+            self._publish_ground_truth(t)
+        if s["scan"].due(t):
+            self._publish_scan(t)
+        if s["camera"].due(t) and self.renderer is not None:
+            self._publish_camera(t)
+        if self.world.contacts:
+            self._publish_contacts(t)
+
+    def _publish_scan(self, t: float) -> None:
+        c = self.cfg.lidar
+        msg = LaserScan()
+        msg.header.stamp = stamp(t)
+        msg.header.frame_id = "hokuyo_link"
+        msg.angle_min, msg.angle_max = c.angle_min, c.angle_max
+        msg.angle_increment = self.world.lidar.increment
+        msg.time_increment = 0.0
+        msg.scan_time = 1.0 / c.rate
+        msg.range_min, msg.range_max = c.range_min, c.range_max
+        msg.ranges = self.world.scan().astype(np.float32).tolist()
+        self.pub_scan.publish(msg)
+
+    def _publish_camera(self, t: float) -> None:
+        if self.pub_image.get_num_connections() == 0 and self.pub_info.get_num_connections() == 0:
+            return
+        w = self.world
+        img = self.renderer.render(w.link_pose("camera_optical_frame"), w.footprint_pose(),
+                                   self.scenario.obstacles)
+        msg = Image()
+        msg.header.stamp = stamp(t)
+        msg.header.frame_id = "camera_optical_frame"
+        msg.height, msg.width = img.shape[:2]
+        msg.encoding = "rgb8"
+        msg.step = img.shape[1] * 3
+        msg.data = img.tobytes()
+        self.pub_image.publish(msg)
+        self.camera_info.header.stamp = msg.header.stamp
+        self.pub_info.publish(self.camera_info)
+
+    def _publish_imu(self, t: float) -> None:
+        q, gyro, accel = self.world.imu()
+        c = self.cfg.imu
+        msg = Imu()
+        msg.header.stamp = stamp(t)
+        msg.header.frame_id = "imu_link"
+        msg.orientation.x, msg.orientation.y, msg.orientation.z, msg.orientation.w = q
+        msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z = gyro
+        msg.linear_acceleration.x, msg.linear_acceleration.y, msg.linear_acceleration.z = accel
+        msg.orientation_covariance = np.diag([c.orientation_noise ** 2] * 3).flatten().tolist()
+        msg.angular_velocity_covariance = np.diag([c.angular_velocity_noise ** 2] * 3).flatten().tolist()
+        msg.linear_acceleration_covariance = np.diag(
+            [c.linear_acceleration_noise ** 2] * 3).flatten().tolist()
+        self.pub_imu.publish(msg)
+
+    def _publish_odometry(self, t: float) -> None:
+        w = self.world
+        e = w.update_encoder_odometry()
+        msg = Odometry()
+        msg.header.stamp = stamp(t)
+        msg.header.frame_id = self.odom_frame
+        msg.child_frame_id = self.base_frame
+        msg.pose.pose.position.x, msg.pose.pose.position.y = e.x, e.y
+        q = yaw_to_quat(e.yaw)
+        o = msg.pose.pose.orientation
+        o.x, o.y, o.z, o.w = q
+        msg.pose.covariance = np.diag([0.01, 0.01, 1e6, 1e6, 1e6, 0.05]).flatten().tolist()
+        msg.twist.twist.linear.x, msg.twist.twist.angular.z = e.v, e.w
+        msg.twist.covariance = np.diag([0.001, 0.001, 1e6, 1e6, 1e6, 0.01]).flatten().tolist()
+        self.pub_odom.publish(msg)
+        pos, vel = w.wheel_states()
+        js = JointState()
+        js.header.stamp = msg.header.stamp
+        js.name = ["left_wheel_joint", "right_wheel_joint"]
+        js.position, js.velocity = pos.tolist(), vel.tolist()
+        self.pub_joints.publish(js)
+        if self.publish_odom_tf:
+            tfm = TransformStamped()
+            tfm.header = msg.header
+            tfm.child_frame_id = self.base_frame
+            tfm.transform.translation.x, tfm.transform.translation.y = e.x, e.y
+            r = tfm.transform.rotation
+            r.x, r.y, r.z, r.w = q
+            self.tf.sendTransform(tfm)
+
+    def _publish_ground_truth(self, t: float) -> None:
+        w = self.world
+        T = w.footprint_pose()
+        v, om = w.body_twist()
+        msg = Odometry()
+        msg.header.stamp = stamp(t)
+        msg.header.frame_id = "world"
+        msg.child_frame_id = "base_footprint_truth"
+        p = msg.pose.pose.position
+        p.x, p.y, p.z = T[:3, 3]
+        o = msg.pose.pose.orientation
+        o.x, o.y, o.z, o.w = matrix_to_quat(T[:3, :3])
+        msg.twist.twist.linear.x, msg.twist.twist.linear.y, msg.twist.twist.linear.z = v
+        msg.twist.twist.angular.x, msg.twist.twist.angular.y, msg.twist.twist.angular.z = om
+        self.pub_gt.publish(msg)
+
+    def _publish_contacts(self, t: float) -> None:
+        msg = Contacts()
+        msg.header.stamp = stamp(t)
+        msg.header.frame_id = "world"
+        for body, link, pos, force in self.world.contacts:
+            msg.contacts.append(Contact(body=body, robot_link=link, position=Point(*pos), normal_force=force))
+        self.pub_contacts.publish(msg)
+
+    def course_markers(self) -> MarkerArray:
+        """The true course in the odom frame (odom starts at the robot's start pose), for rviz."""
+        tr = self.scenario.track
+        x0, y0, yaw0 = self.world.start
+        c, s = math.cos(-yaw0), math.sin(-yaw0)
+        arr = MarkerArray()
+
+        def to_odom(pts: np.ndarray) -> list[Point]:
+            d = pts - np.array([x0, y0])
+            return [Point(c * a - s * b, s * a + c * b, 0.0) for a, b in d]
+
+        for i, (name, off) in enumerate(tr.markings().items()):
+            m = Marker()
+            m.header.frame_id = self.odom_frame
+            m.ns, m.id, m.type, m.action = "course_" + name, i, Marker.LINE_STRIP, Marker.ADD
+            m.scale.x = tr.marking_width
+            m.color = ColorRGBA(0.9, 0.9, 0.9, 0.8)
+            m.pose.orientation.w = 1.0
+            m.points = to_odom(tr.sample(0.1, off))
+            arr.markers.append(m)
+        for i, ob in enumerate(self.scenario.obstacles):
+            m = Marker()
+            m.header.frame_id = self.odom_frame
+            m.ns, m.id, m.type, m.action = "obstacles", i, Marker.CUBE, Marker.ADD
+            p = to_odom(np.array([[ob.x, ob.y]]))[0]
+            m.pose.position = Point(p.x, p.y, ob.height / 2)
+            q = yaw_to_quat(ob.yaw - yaw0)
+            m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w = q
+            m.scale.x, m.scale.y, m.scale.z = ob.length, ob.width, ob.height
+            m.color = ColorRGBA(0.75, 0.47, 0.23, 1.0)
+            arr.markers.append(m)
+        return arr
+
+
+def main() -> None:
+    rospy.init_node("simulator")
+    try:
+        node = SimulatorNode()
+    except ValueError as e:
+        rospy.logfatal(f"simulator: {e}")
+        raise SystemExit(1) from e
+    node.run()
+    node.world.close()
