@@ -19,9 +19,9 @@ def test_rostest(launch: Path) -> None:
     require_devel()
     pkg = launch.parent.parent.name
     proc = subprocess.run(
-        ["rostest", "--text", pkg, launch.name],
+        ["rostest", pkg, launch.name],
         cwd=WS, capture_output=True, text=True, timeout=900,
     )
     out = proc.stdout[-6000:] + "\n" + proc.stderr[-3000:]
     assert proc.returncode == 0, f"rostest {pkg} {launch.name} failed:\n{out}"
-    assert "FAILURE" not in proc.stdout.split("SUMMARY")[-1], out
+    assert "* RESULT: SUCCESS" in proc.stdout, out

@@ -11,7 +11,6 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
-
 from carolo_sim.track import Obstacle, Track
 
 ROAD_GRAY = 20

@@ -9,20 +9,20 @@ from typing import Any
 import numpy as np
 import rospy
 import tf2_ros
-from geometry_msgs.msg import Point, TransformStamped, Twist
-from nav_msgs.msg import Odometry
-from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import CameraInfo, Image, Imu, JointState, LaserScan
-from std_msgs.msg import ColorRGBA, Float64
-from visualization_msgs.msg import Marker, MarkerArray
-
-from carolo_msgs.msg import Contact, Contacts
 from carolo_sim.camera import CameraRenderer, PinholeCamera, RoadTexture
 from carolo_sim.config import RobotConfig, load_robot_config, parse_robot_config
 from carolo_sim.geometry import matrix_to_quat, yaw_to_quat
 from carolo_sim.scheduler import RateSchedule
 from carolo_sim.track import Scenario, load_scenario
 from carolo_sim.world import SimWorld
+from geometry_msgs.msg import Point, TransformStamped, Twist
+from nav_msgs.msg import Odometry
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import CameraInfo, Image, Imu, JointState, LaserScan
+from std_msgs.msg import ColorRGBA, Float64, String
+from visualization_msgs.msg import Marker, MarkerArray
+
+from carolo_msgs.msg import Contact, Contacts
 
 RTF_LOG_PERIOD = 10.0  # s of sim time between achieved real-time-factor reports
 
@@ -77,6 +77,7 @@ class SimulatorNode:
         rospy.set_param("~course/length", float(self.scenario.track.length))
         rospy.set_param("~course/source", self.scenario.source)
         self.achieved_rtf = 0.0
+        self.cost = {k: [0, 0.0] for k in ("step", "scan", "camera", "imu", "odom", "ground_truth")}
 
     @staticmethod
     def _config(path: str, overrides: dict[str, Any]) -> RobotConfig:
@@ -124,6 +125,7 @@ class SimulatorNode:
         self.pub_gt = pub("ground_truth/odom", Odometry, 10)
         self.pub_contacts = pub("ground_truth/contacts", Contacts, 10)
         self.pub_rtf = pub("~real_time_factor", Float64, 1)
+        self.pub_stats = pub("~stats", String, 1, latch=True)
         self.pub_course = pub("ground_truth/course", MarkerArray, 1, latch=True)
         self.tf = tf2_ros.TransformBroadcaster()
 
@@ -142,8 +144,10 @@ class SimulatorNode:
         wall0 = time.monotonic()
         log_wall, log_sim = wall0, 0.0
         while not rospy.is_shutdown():
+            c0 = time.perf_counter()
             with self.lock:
                 w.step()
+            self._account("step", c0)
             t = w.t
             self._publish_due(t)
             if self.rtf > 0:
@@ -155,25 +159,38 @@ class SimulatorNode:
                 self.achieved_rtf = (t - log_sim) / max(now - log_wall, 1e-9)
                 rospy.loginfo(f"simulator: t={t:.1f} s, achieved real-time factor {self.achieved_rtf:.2f}")
                 self.pub_rtf.publish(Float64(self.achieved_rtf))
+                self.pub_stats.publish(String(self.stats_json(t)))
                 log_wall, log_sim = now, t
             if self.duration > 0 and t >= self.duration:
                 rospy.loginfo(f"simulator: duration {self.duration} s reached")
                 break
 
+    def _account(self, what: str, since: float) -> None:
+        c = self.cost[what]
+        c[0] += 1
+        c[1] += time.perf_counter() - since
+
+    def stats_json(self, t: float) -> str:
+        import json
+        return json.dumps({"sim_time": t, "real_time_factor": self.achieved_rtf,
+                           "ms_per_call": {k: 1000 * v[1] / v[0] for k, v in self.cost.items() if v[0]},
+                           "calls": {k: v[0] for k, v in self.cost.items()}})
+
     def _publish_due(self, t: float) -> None:
         s = self.sched
         if s["clock"].due(t):
             self.pub_clock.publish(Clock(clock=stamp(t)))
-        if s["odom"].due(t):
-            self._publish_odometry(t)
-        if s["imu"].due(t):
-            self._publish_imu(t)
-        if s["gt"].due(t):
-            self._publish_ground_truth(t)
-        if s["scan"].due(t):
-            self._publish_scan(t)
+        for key, cost_key, publish in (("odom", "odom", self._publish_odometry), ("imu", "imu", self._publish_imu),
+                                       ("gt", "ground_truth", self._publish_ground_truth),
+                                       ("scan", "scan", self._publish_scan)):
+            if s[key].due(t):
+                c0 = time.perf_counter()
+                publish(t)
+                self._account(cost_key, c0)
         if s["camera"].due(t) and self.renderer is not None:
-            self._publish_camera(t)
+            c0 = time.perf_counter()
+            if self._publish_camera(t):
+                self._account("camera", c0)
         if self.world.contacts:
             self._publish_contacts(t)
 
@@ -190,9 +207,9 @@ class SimulatorNode:
         msg.ranges = self.world.scan().astype(np.float32).tolist()
         self.pub_scan.publish(msg)
 
-    def _publish_camera(self, t: float) -> None:
+    def _publish_camera(self, t: float) -> bool:
         if self.pub_image.get_num_connections() == 0 and self.pub_info.get_num_connections() == 0:
-            return
+            return False
         w = self.world
         img = self.renderer.render(w.link_pose("camera_optical_frame"), w.footprint_pose(),
                                    self.scenario.obstacles)
@@ -206,6 +223,7 @@ class SimulatorNode:
         self.pub_image.publish(msg)
         self.camera_info.header.stamp = msg.header.stamp
         self.pub_info.publish(self.camera_info)
+        return True
 
     def _publish_imu(self, t: float) -> None:
         q, gyro, accel = self.world.imu()

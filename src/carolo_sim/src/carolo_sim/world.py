@@ -11,12 +11,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pybullet as pb
-from pybullet_utils.bullet_client import BulletClient
-
 from carolo_sim.config import RobotConfig
 from carolo_sim.geometry import planar, quat_to_matrix, quat_to_yaw, transform
 from carolo_sim.lidar import LidarModel
 from carolo_sim.track import Obstacle, Scenario
+from pybullet_utils.bullet_client import BulletClient
 
 GROUP_WORLD, GROUP_ROBOT = 1, 2
 ROOT_FRAME = "base_footprint"

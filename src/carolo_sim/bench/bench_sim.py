@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""Benchmark: the simulator alone, every sensor at full rate, a subscriber taking every message.
+
+Writes bench-results/sim.json: achieved real-time factor, ms per physics step, lidar scan and
+camera frame (compute + publish, measured inside the simulator).
+"""
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+
+import rospy
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import CameraInfo, Image, Imu, JointState, LaserScan
+from std_msgs.msg import String
+
+from carolo_bringup.bench_util import machine, write_result
+from carolo_bringup.session import LaunchSession
+
+SIM_SECONDS = 40.0
+WARMUP = 5.0
+
+
+def main() -> int:
+    counts: dict[str, int] = {}
+    stats: dict = {}
+    with LaunchSession("carolo_bringup", "sim.launch", {"real_time_factor": "0", "oracle": "true"},
+                       Path("logs/bench_sim.log")) as sess:
+        sess.wait_for_master()
+        rospy.init_node("bench_sim", anonymous=True, disable_signals=True)
+        for name, typ in (("scan", LaserScan), ("camera/image_raw", Image), ("camera/camera_info", CameraInfo),
+                          ("imu/data", Imu), ("encoder_odom", Odometry), ("joint_states", JointState),
+                          ("ground_truth/odom", Odometry)):
+            rospy.Subscriber(name, typ, lambda _m, n=name: counts.__setitem__(n, counts.get(n, 0) + 1),
+                             queue_size=100)
+        rospy.Subscriber("/simulator/stats", String, lambda m: stats.update(json.loads(m.data)))
+        rospy.wait_for_message("ground_truth/odom", Odometry, timeout=60)
+        while rospy.get_time() < WARMUP:
+            time.sleep(0.05)
+        t0, w0 = rospy.get_time(), time.monotonic()
+        c0 = dict(counts)
+        while rospy.get_time() - t0 < SIM_SECONDS:
+            if not sess.alive():
+                print("bench_sim: the simulator died (logs/bench_sim.log)", file=sys.stderr)
+                return 1
+            time.sleep(0.05)
+        sim, wall = rospy.get_time() - t0, time.monotonic() - w0
+        received = {k: counts.get(k, 0) - c0.get(k, 0) for k in counts}
+        rospy.signal_shutdown("done")
+    rtf = sim / wall
+    per_call = stats.get("ms_per_call", {})
+    result = {
+        "benchmark": "sim", "machine": machine(), "sim_seconds": round(sim, 2), "wall_seconds": round(wall, 2),
+        "real_time_factor": round(rtf, 2), "goal_real_time_factor": 10.0,
+        "ms_per_step": round(per_call.get("step", 0.0), 3), "ms_per_scan": round(per_call.get("scan", 0.0), 3),
+        "ms_per_camera_frame": round(per_call.get("camera", 0.0), 3),
+        "ms_per_imu": round(per_call.get("imu", 0.0), 3), "ms_per_odometry": round(per_call.get("odom", 0.0), 3),
+        "received_rates_hz": {k: round(v / sim, 2) for k, v in sorted(received.items())},
+    }
+    write_result("sim", result, [("real-time factor", f"{rtf:.2f}x (goal >= 10x)"),
+                                 ("ms per step", f"{result['ms_per_step']:.3f}"),
+                                 ("ms per lidar scan", f"{result['ms_per_scan']:.3f}"),
+                                 ("ms per camera frame", f"{result['ms_per_camera_frame']:.3f}")])
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
