@@ -312,7 +312,13 @@ class SimulatorNode:
             m.scale.x = tr.marking_width
             m.color = ColorRGBA(0.9, 0.9, 0.9, 0.8)
             m.pose.orientation.w = 1.0
-            m.points = to_odom(tr.sample(0.1, off))
+            pts = tr.sample(0.05, off)
+            if name == "middle":
+                m.type = Marker.LINE_LIST
+                s_mid = 0.5 * (np.arange(len(pts) - 1) + 0.5) * (tr.length / (len(pts) - 1)) * 2
+                on = tr.dash_on(s_mid)
+                pts = np.stack([pts[:-1][on], pts[1:][on]], axis=1).reshape(-1, 2)
+            m.points = to_odom(pts)
             arr.markers.append(m)
         for i, ob in enumerate(self.scenario.obstacles):
             m = Marker()
