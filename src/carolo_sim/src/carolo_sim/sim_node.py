@@ -315,7 +315,7 @@ class SimulatorNode:
             pts = tr.sample(0.05, off)
             if name == "middle":
                 m.type = Marker.LINE_LIST
-                s_mid = 0.5 * (np.arange(len(pts) - 1) + 0.5) * (tr.length / (len(pts) - 1)) * 2
+                s_mid = (np.arange(len(pts) - 1) + 0.5) * tr.length / (len(pts) - 1)
                 on = tr.dash_on(s_mid)
                 pts = np.stack([pts[:-1][on], pts[1:][on]], axis=1).reshape(-1, 2)
             m.points = to_odom(pts)
