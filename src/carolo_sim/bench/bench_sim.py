@@ -12,12 +12,11 @@ import time
 from pathlib import Path
 
 import rospy
+from carolo_bringup.bench_util import machine, write_result
+from carolo_bringup.session import LaunchSession
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo, Image, Imu, JointState, LaserScan
 from std_msgs.msg import String
-
-from carolo_bringup.bench_util import machine, write_result
-from carolo_bringup.session import LaunchSession
 
 SIM_SECONDS = 40.0
 WARMUP = 5.0
@@ -41,12 +40,20 @@ def main() -> int:
             time.sleep(0.05)
         t0, w0 = rospy.get_time(), time.monotonic()
         c0 = dict(counts)
+        wait_stats = time.monotonic() + 30
+        while "cpu_seconds" not in stats and time.monotonic() < wait_stats:
+            time.sleep(0.05)
+        cpu0, sim_cpu0 = stats.get("cpu_seconds", 0.0), stats.get("sim_time", 0.0)
         while rospy.get_time() - t0 < SIM_SECONDS:
             if not sess.alive():
                 print("bench_sim: the simulator died (logs/bench_sim.log)", file=sys.stderr)
                 return 1
             time.sleep(0.05)
         sim, wall = rospy.get_time() - t0, time.monotonic() - w0
+        stats_wait = time.monotonic() + 30
+        while stats.get("sim_time", 0.0) < sim_cpu0 + SIM_SECONDS - 10 and time.monotonic() < stats_wait:
+            time.sleep(0.05)
+        cpu_rtf = (stats.get("sim_time", 0.0) - sim_cpu0) / max(stats.get("cpu_seconds", 0.0) - cpu0, 1e-9)
         received = {k: counts.get(k, 0) - c0.get(k, 0) for k in counts}
         rospy.signal_shutdown("done")
     rtf = sim / wall
@@ -54,12 +61,14 @@ def main() -> int:
     result = {
         "benchmark": "sim", "machine": machine(), "sim_seconds": round(sim, 2), "wall_seconds": round(wall, 2),
         "real_time_factor": round(rtf, 2), "goal_real_time_factor": 10.0,
+        "sim_seconds_per_simulator_cpu_second": round(cpu_rtf, 2),
         "ms_per_step": round(per_call.get("step", 0.0), 3), "ms_per_scan": round(per_call.get("scan", 0.0), 3),
         "ms_per_camera_frame": round(per_call.get("camera", 0.0), 3),
         "ms_per_imu": round(per_call.get("imu", 0.0), 3), "ms_per_odometry": round(per_call.get("odom", 0.0), 3),
         "received_rates_hz": {k: round(v / sim, 2) for k, v in sorted(received.items())},
     }
     write_result("sim", result, [("real-time factor", f"{rtf:.2f}x (goal >= 10x)"),
+                                 ("sim s per simulator CPU s", f"{cpu_rtf:.2f}"),
                                  ("ms per step", f"{result['ms_per_step']:.3f}"),
                                  ("ms per lidar scan", f"{result['ms_per_scan']:.3f}"),
                                  ("ms per camera frame", f"{result['ms_per_camera_frame']:.3f}")])

@@ -8,10 +8,9 @@ import unittest
 
 import rospy
 import rostest
-from nav_msgs.msg import Odometry
-
 from carolo_bringup.lap_monitor import LapProgress
 from carolo_sim.track import load_scenario
+from nav_msgs.msg import Odometry
 
 ROBOT_WIDTH = 0.449
 

@@ -22,6 +22,12 @@ EXPECTED_RATES = {"scan": 10.0, "camera/image_raw": 30.0, "camera/camera_info": 
                   "encoder_odom": 50.0, "joint_states": 50.0, "ground_truth/odom": 50.0}
 
 
+def wait_sim(seconds: float) -> None:
+    """Waits until `seconds` of sim time have passed."""
+    t = rospy.get_time()
+    wait_until(lambda: rospy.get_time() >= t + seconds, what="sim time to advance")
+
+
 def wait_until(cond, timeout: float = WALL_TIMEOUT, what: str = "") -> None:
     deadline = time.monotonic() + timeout
     while not cond():
@@ -91,7 +97,7 @@ class SimulatorTest(unittest.TestCase):
         msg.linear.x = v
         while rospy.get_time() - t0 < seconds:
             self.cmd.publish(msg)
-            wait_until(lambda t=rospy.get_time(): rospy.get_time() >= t + 0.05, what="sim time to advance")
+            wait_sim(0.05)
         return t0
 
     def wait_stopped(self, limit: float) -> float:
@@ -156,7 +162,7 @@ class SimulatorTest(unittest.TestCase):
         bad.angular.z = float("inf")
         for _ in range(5):
             self.cmd.publish(bad)
-            wait_until(lambda t=rospy.get_time(): rospy.get_time() >= t + 0.05, what="sim time")
+            wait_sim(0.05)
         wait_until(lambda: any("non-finite" in w for w in self.warnings), what="a warning about the command")
         x, y, _ = self.position()
         self.assertTrue(math.isfinite(x) and math.isfinite(y))

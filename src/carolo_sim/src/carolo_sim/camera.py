@@ -114,7 +114,8 @@ class CameraRenderer:
 
     def __init__(self, camera: PinholeCamera, texture: RoadTexture, noise_sigma: float = 0.0,
                  seed: int = 0, body_radius: float = 0.0, body_height: float = 0.0,
-                 obstacle_color: tuple[int, int, int] = (190, 120, 60)) -> None:
+                 obstacle_color: tuple[int, int, int] = (190, 120, 60), max_view_distance: float = 12.0) -> None:
+        self.max_view_distance = max_view_distance
         self.camera = camera
         self.texture = texture
         self.noise_sigma = noise_sigma
@@ -155,7 +156,8 @@ class CameraRenderer:
         if T_world_base is not None and self.body_radius > 0:
             self._draw_body(img, T_cam_world, T_world_base)
         for ob in obstacles or []:
-            self._draw_box(img, T_cam_world, ob)
+            if self._may_be_visible(T_cam_world, ob):
+                self._draw_box(img, T_cam_world, ob)
         if self._noise_bank:
             pos, neg = self._noise_bank[int(self.rng.integers(len(self._noise_bank)))]
             r = int(self.rng.integers(cam.height))
@@ -184,6 +186,13 @@ class CameraRenderer:
             uv = np.clip(uv, -lim, lim)
         pts = np.round(uv * (1 << FILL_SHIFT)).astype(np.int32)
         cv2.fillPoly(img, [pts], tuple(int(c) for c in color), lineType=cv2.LINE_8, shift=FILL_SHIFT)
+
+    def _may_be_visible(self, T_cam_world: np.ndarray, ob: Obstacle) -> bool:
+        """Cheap cull: the box's bounding sphere lies at least partly in front of the camera and
+        within the distance where the ground is still in view."""
+        centre = T_cam_world[:3, :3] @ np.array([ob.x, ob.y, ob.height / 2]) + T_cam_world[:3, 3]
+        radius = 0.5 * math.sqrt(ob.length ** 2 + ob.width ** 2 + ob.height ** 2)
+        return centre[2] > -radius and float(np.linalg.norm(centre)) < self.max_view_distance + radius
 
     def _draw_box(self, img: np.ndarray, T_cam_world: np.ndarray, ob: Obstacle) -> None:
         base = ob.corners()

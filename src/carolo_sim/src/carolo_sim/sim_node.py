@@ -77,6 +77,19 @@ class SimulatorNode:
         rospy.set_param("~course/length", float(self.scenario.track.length))
         rospy.set_param("~course/source", self.scenario.source)
         self.achieved_rtf = 0.0
+        imu = self.cfg.imu
+
+        def diag(values: list[float]) -> list[float]:
+            return np.diag(values).flatten().tolist()
+
+        self._cov = {
+            "imu_orientation": diag([imu.orientation_noise ** 2] * 3),
+            "imu_gyro": diag([imu.angular_velocity_noise ** 2] * 3),
+            "imu_accel": diag([imu.linear_acceleration_noise ** 2] * 3),
+            # planar robot: z, roll and pitch are not measured (large variances, as diff-drive drivers do)
+            "odom_pose": diag([0.01, 0.01, 1e6, 1e6, 1e6, 0.05]),
+            "odom_twist": diag([0.001, 0.001, 1e6, 1e6, 1e6, 0.01]),
+        }
         self.cost = {k: [0, 0.0] for k in ("step", "scan", "camera", "imu", "odom", "ground_truth")}
 
     @staticmethod
@@ -173,6 +186,7 @@ class SimulatorNode:
     def stats_json(self, t: float) -> str:
         import json
         return json.dumps({"sim_time": t, "real_time_factor": self.achieved_rtf,
+                           "cpu_seconds": time.process_time(),
                            "ms_per_call": {k: 1000 * v[1] / v[0] for k, v in self.cost.items() if v[0]},
                            "calls": {k: v[0] for k, v in self.cost.items()}})
 
@@ -227,17 +241,15 @@ class SimulatorNode:
 
     def _publish_imu(self, t: float) -> None:
         q, gyro, accel = self.world.imu()
-        c = self.cfg.imu
         msg = Imu()
         msg.header.stamp = stamp(t)
         msg.header.frame_id = "imu_link"
         msg.orientation.x, msg.orientation.y, msg.orientation.z, msg.orientation.w = q
         msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z = gyro
         msg.linear_acceleration.x, msg.linear_acceleration.y, msg.linear_acceleration.z = accel
-        msg.orientation_covariance = np.diag([c.orientation_noise ** 2] * 3).flatten().tolist()
-        msg.angular_velocity_covariance = np.diag([c.angular_velocity_noise ** 2] * 3).flatten().tolist()
-        msg.linear_acceleration_covariance = np.diag(
-            [c.linear_acceleration_noise ** 2] * 3).flatten().tolist()
+        msg.orientation_covariance = self._cov["imu_orientation"]
+        msg.angular_velocity_covariance = self._cov["imu_gyro"]
+        msg.linear_acceleration_covariance = self._cov["imu_accel"]
         self.pub_imu.publish(msg)
 
     def _publish_odometry(self, t: float) -> None:
@@ -251,9 +263,9 @@ class SimulatorNode:
         q = yaw_to_quat(e.yaw)
         o = msg.pose.pose.orientation
         o.x, o.y, o.z, o.w = q
-        msg.pose.covariance = np.diag([0.01, 0.01, 1e6, 1e6, 1e6, 0.05]).flatten().tolist()
+        msg.pose.covariance = self._cov["odom_pose"]
         msg.twist.twist.linear.x, msg.twist.twist.angular.z = e.v, e.w
-        msg.twist.covariance = np.diag([0.001, 0.001, 1e6, 1e6, 1e6, 0.01]).flatten().tolist()
+        msg.twist.covariance = self._cov["odom_twist"]
         self.pub_odom.publish(msg)
         pos, vel = w.wheel_states()
         js = JointState()

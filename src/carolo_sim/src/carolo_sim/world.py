@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pybullet as pb
 from carolo_sim.config import RobotConfig
-from carolo_sim.geometry import planar, quat_to_matrix, quat_to_yaw, transform
+from carolo_sim.geometry import matrix_to_quat, planar, quat_to_matrix, quat_to_yaw, transform
 from carolo_sim.lidar import LidarModel
 from carolo_sim.track import Obstacle, Scenario
 from pybullet_utils.bullet_client import BulletClient
@@ -98,12 +98,18 @@ class SimWorld:
         self.bc.setGravity(0, 0, -9.81)
         self.bc.setTimeStep(dt)
         self.bc.setPhysicsEngineParameter(numSolverIterations=30)
-        self._make_ground()
+        self.ground = self._make_ground(self.bc)
         self.boxes = [Box.from_obstacle(o, f"obstacle_{i}") for i, o in enumerate(scenario.obstacles)]
         self.boxes += list(extra_boxes or [])
         self.box_ids: dict[int, str] = {}
         for b in self.boxes:
-            self.box_ids[self._make_box(b)] = b.name
+            self.box_ids[self._make_box(self.bc, b)] = b.name
+        # The lidar casts into a copy of the static world: Bullet tests every ray against the robot's
+        # own links otherwise, ten times the cost, and the lidar never sees its own robot anyway.
+        self.ray_bc = BulletClient(connection_mode=pb.DIRECT)
+        self._make_ground(self.ray_bc)
+        for b in self.boxes:
+            self._make_box(self.ray_bc, b)
         self.start = start_pose if start_pose is not None else scenario.start_pose()
         self._load_robot(urdf_xml)
         self.drive = DriveState()
@@ -117,18 +123,21 @@ class SimWorld:
         self.contacts: list[tuple[str, str, np.ndarray, float]] = []
 
     # -- construction ---------------------------------------------------------------------
-    def _make_ground(self) -> None:
-        shape = self.bc.createCollisionShape(pb.GEOM_PLANE)
-        self.ground = self.bc.createMultiBody(0, shape)
-        self.bc.changeDynamics(self.ground, -1, lateralFriction=1.0)
-        self.bc.setCollisionFilterGroupMask(self.ground, -1, GROUP_WORLD, 0xFF)
+    @staticmethod
+    def _make_ground(bc: BulletClient) -> int:
+        shape = bc.createCollisionShape(pb.GEOM_PLANE)
+        ground = bc.createMultiBody(0, shape)
+        bc.changeDynamics(ground, -1, lateralFriction=1.0)
+        bc.setCollisionFilterGroupMask(ground, -1, GROUP_WORLD, 0xFF)
+        return ground
 
-    def _make_box(self, b: Box) -> int:
+    @staticmethod
+    def _make_box(bc: BulletClient, b: Box) -> int:
         half = [b.length / 2, b.width / 2, b.height / 2]
-        shape = self.bc.createCollisionShape(pb.GEOM_BOX, halfExtents=half)
-        body = self.bc.createMultiBody(0, shape, basePosition=[b.x, b.y, b.height / 2],
-                                       baseOrientation=self.bc.getQuaternionFromEuler([0, 0, b.yaw]))
-        self.bc.setCollisionFilterGroupMask(body, -1, GROUP_WORLD, 0xFF)
+        shape = bc.createCollisionShape(pb.GEOM_BOX, halfExtents=half)
+        body = bc.createMultiBody(0, shape, basePosition=[b.x, b.y, b.height / 2],
+                                  baseOrientation=bc.getQuaternionFromEuler([0, 0, b.yaw]))
+        bc.setCollisionFilterGroupMask(body, -1, GROUP_WORLD, 0xFF)
         return body
 
     def _load_robot(self, urdf_xml: str) -> None:
@@ -251,7 +260,7 @@ class SimWorld:
         origin = T[:3, 3]
         start = origin + dirs * 0.0
         end = origin + dirs * c.range_max
-        hits = self.bc.rayTestBatch(start.tolist(), end.tolist(), collisionFilterMask=GROUP_WORLD)
+        hits = self.ray_bc.rayTestBatch(start.tolist(), end.tolist())
         frac = np.array([h[2] if h[0] >= 0 else np.inf for h in hits])
         return self.lidar.apply(frac * c.range_max)
 
@@ -287,29 +296,26 @@ class SimWorld:
     def imu(self) -> tuple[tuple[float, float, float, float], np.ndarray, np.ndarray]:
         """Orientation (world), angular velocity and specific force in the imu_link frame, noisy."""
         c = self.cfg.imu
-        T = self.link_pose("imu_link")
-        R = T[:3, :3]
+        R = self.link_pose("imu_link")[:3, :3]
         lin, ang = self.bc.getBaseVelocity(self.robot)
         lin = np.array(lin)
-        if self._imu_prev_vel is None or self.t <= self._imu_prev_t:
-            acc_w = np.zeros(3)
-        else:
-            acc_w = (lin - self._imu_prev_vel) / (self.t - self._imu_prev_t)
         period = self.t - self._imu_prev_t if self._imu_prev_vel is not None else 0.0
+        acc_w = (lin - self._imu_prev_vel) / period if period > 0 else np.zeros(3)
         self._imu_prev_vel, self._imu_prev_t = lin, self.t
+        noise = self.rng.standard_normal(8)
         if period > 0:
-            self.gyro_bias += self.rng.normal(0.0, c.gyro_bias_walk * math.sqrt(period))
-        gyro = R.T @ np.array(ang) + self.rng.normal(0.0, c.angular_velocity_noise, 3)
+            self.gyro_bias += c.gyro_bias_walk * math.sqrt(period) * noise[7]
+        gyro = R.T @ np.array(ang) + c.angular_velocity_noise * noise[0:3]
         gyro[2] += self.gyro_bias
-        accel = R.T @ (acc_w + np.array([0, 0, 9.81])) + self.rng.normal(0.0, c.linear_acceleration_noise, 3)
-        yaw_noise = self.rng.normal(0.0, c.orientation_noise)
-        Rn = R @ np.array([[math.cos(yaw_noise), -math.sin(yaw_noise), 0],
-                           [math.sin(yaw_noise), math.cos(yaw_noise), 0], [0, 0, 1]])
-        from carolo_sim.geometry import matrix_to_quat
+        accel = R.T @ (acc_w + np.array([0, 0, 9.81])) + c.linear_acceleration_noise * noise[3:6]
+        yaw_noise = c.orientation_noise * noise[6]
+        cy, sy = math.cos(yaw_noise), math.sin(yaw_noise)
+        Rn = R @ np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
         return matrix_to_quat(Rn), gyro, accel
 
     def close(self) -> None:
         self.bc.disconnect()
+        self.ray_bc.disconnect()
 
 
 def true_yaw(q: tuple[float, float, float, float]) -> float:
