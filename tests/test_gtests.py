@@ -6,7 +6,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from conftest import devel_lib, require_devel
+from ws_testing import devel_lib, require_devel
 
 BINARIES = sorted(
     p for p in devel_lib().glob("*/test_*") if p.is_file() and os.access(p, os.X_OK)

@@ -4,7 +4,7 @@ from __future__ import annotations
 import shutil
 import subprocess
 
-from conftest import WS
+from ws_testing import WS
 
 
 def test_ruff_clean() -> None:

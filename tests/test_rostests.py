@@ -9,7 +9,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from conftest import WS, require_devel
+from ws_testing import WS, require_devel
 
 TEST_FILES = sorted((WS / "src").glob("*/test/*.test"))
 

@@ -125,10 +125,13 @@ class SimulatorNode:
         self.camera_info = info
 
     def _setup_publishers(self) -> None:
-        def pub(name: str, typ: type, q: int = 5, latch: bool = False) -> rospy.Publisher:
+        def pub(name: str, typ: type, q: int | None = 5, latch: bool = False) -> rospy.Publisher:
             return rospy.Publisher(name, typ, queue_size=q, tcp_nodelay=True, latch=latch)
 
-        self.pub_clock = pub("/clock", Clock, 20)
+        # /clock goes to every node at 100 Hz: rospy's queued publisher hands each message to a writer
+        # thread per subscriber (a thread switch per message and subscriber), so the tiny clock
+        # messages are written synchronously instead.
+        self.pub_clock = pub("/clock", Clock, None)
         self.pub_scan = pub("scan", LaserScan)
         self.pub_image = pub("camera/image_raw", Image, 2)
         self.pub_info = pub("camera/camera_info", CameraInfo)
