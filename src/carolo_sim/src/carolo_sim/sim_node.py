@@ -8,7 +8,6 @@ from typing import Any
 
 import numpy as np
 import rospy
-import tf2_ros
 from carolo_sim.camera import CameraRenderer, PinholeCamera, RoadTexture
 from carolo_sim.config import RobotConfig, load_robot_config, parse_robot_config
 from carolo_sim.geometry import matrix_to_quat, yaw_to_quat
@@ -20,6 +19,7 @@ from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image, Imu, JointState, LaserScan
 from std_msgs.msg import ColorRGBA, Float64, String
+from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker, MarkerArray
 
 from carolo_msgs.msg import Contact, Contacts
@@ -125,13 +125,16 @@ class SimulatorNode:
         self.camera_info = info
 
     def _setup_publishers(self) -> None:
-        def pub(name: str, typ: type, q: int | None = 5, latch: bool = False) -> rospy.Publisher:
-            return rospy.Publisher(name, typ, queue_size=q, tcp_nodelay=True, latch=latch)
+        sync = bool(rospy.get_param("~synchronous_publishing", True))
 
-        # /clock goes to every node at 100 Hz: rospy's queued publisher hands each message to a writer
-        # thread per subscriber (a thread switch per message and subscriber), so the tiny clock
-        # messages are written synchronously instead.
-        self.pub_clock = pub("/clock", Clock, None)
+        def pub(name: str, typ: type, q: int | None = 5, latch: bool = False) -> rospy.Publisher:
+            # rospy's queued publisher hands every message to a writer thread per subscriber, a thread
+            # switch per message and subscriber that costs more than the simulation itself at high
+            # real-time factors; written synchronously, a slow reader throttles the simulation instead
+            # (subscribers read into their own queues, so this stays rare).
+            return rospy.Publisher(name, typ, queue_size=None if sync else q, tcp_nodelay=True, latch=latch)
+
+        self.pub_clock = pub("/clock", Clock, 20)
         self.pub_scan = pub("scan", LaserScan)
         self.pub_image = pub("camera/image_raw", Image, 2)
         self.pub_info = pub("camera/camera_info", CameraInfo)
@@ -143,7 +146,7 @@ class SimulatorNode:
         self.pub_rtf = pub("~real_time_factor", Float64, 1)
         self.pub_stats = pub("~stats", String, 1, latch=True)
         self.pub_course = pub("ground_truth/course", MarkerArray, 1, latch=True)
-        self.tf = tf2_ros.TransformBroadcaster()
+        self.pub_tf = pub("/tf", TFMessage, 100)
 
     def _on_cmd_vel(self, msg: Twist) -> None:
         v, w = msg.linear.x, msg.angular.z
@@ -283,7 +286,7 @@ class SimulatorNode:
             tfm.transform.translation.x, tfm.transform.translation.y = e.x, e.y
             r = tfm.transform.rotation
             r.x, r.y, r.z, r.w = q
-            self.tf.sendTransform(tfm)
+            self.pub_tf.publish(TFMessage([tfm]))
 
     def _publish_ground_truth(self, t: float) -> None:
         w = self.world
