@@ -11,9 +11,11 @@ mkdir -p "$root"
 cd "$ws"
 # shellcheck disable=SC1091
 source tools/env.sh build
-catkin_make -j"${CAROLO_JOBS:-2}" --source src --build "$root/build" -DCATKIN_DEVEL_PREFIX="$root/devel" \
-  -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_ENABLE_TESTING=ON \
-  -DCATKIN_WHITELIST_PACKAGES="$pkgs" > "$root/build.log" 2>&1 || { tail -80 "$root/build.log"; exit 1; }
-catkin_make -j"${CAROLO_JOBS:-2}" --source src --build "$root/build" tests >> "$root/build.log" 2>&1 \
+flags=(-DCATKIN_DEVEL_PREFIX="$root/devel" -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3
+       -DCATKIN_ENABLE_TESTING=ON -DCATKIN_WHITELIST_PACKAGES="$pkgs")
+# both calls take the same flags: catkin_make re-runs cmake with its defaults (the shared devel/) otherwise
+catkin_make -j"${CAROLO_JOBS:-2}" --source src --build "$root/build" "${flags[@]}" > "$root/build.log" 2>&1 \
+  || { tail -80 "$root/build.log"; exit 1; }
+catkin_make -j"${CAROLO_JOBS:-2}" --source src --build "$root/build" "${flags[@]}" tests >> "$root/build.log" 2>&1 \
   || { tail -80 "$root/build.log"; exit 1; }
 echo "private build $name ok: $root/devel"

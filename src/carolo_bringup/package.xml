@@ -8,6 +8,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>carolo_sim</exec_depend>
   <exec_depend>carolo_description</exec_depend>
+  <exec_depend>carolo_localization</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>rostopic</exec_depend>
   <test_depend>rostest</test_depend>

@@ -6,7 +6,7 @@
   <arg name="seed" default="0"/>
   <arg name="oracle" default="true"/>              <!-- drive with the ground-truth pure pursuit -->
   <arg name="oracle_speed" default="0.7"/>
-  <arg name="odom_tf" default="sim"/>              <!-- sim: the simulator publishes odom->base_footprint from wheel odometry; none: someone else does (the EKF) -->
+  <arg name="odom_tf" default="ekf"/>              <!-- ekf: carolo_localization's EKF publishes odom->base_footprint; sim: the simulator does, from wheel odometry; none: somebody else does -->
   <arg name="camera" default="true"/>
   <arg name="rviz" default="false"/>
   <arg name="duration" default="0"/>               <!-- s of sim time, 0 = run until shut down -->
@@ -28,6 +28,8 @@
     <param name="publish_odom_tf" value="$(eval odom_tf == 'sim')"/>
     <rosparam command="load" file="$(find carolo_bringup)/config/simulator.yaml"/>
   </node>
+
+  <include if="$(eval odom_tf == 'ekf')" file="$(find carolo_localization)/launch/ekf.launch"/>
 
   <node if="$(arg oracle)" pkg="carolo_sim" type="oracle_driver" name="oracle_driver">
     <param name="scenario" value="$(arg scenario)"/>

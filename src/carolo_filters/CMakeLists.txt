@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.10)
+project(carolo_filters)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES carolo_filters_core
+  CATKIN_DEPENDS roscpp sensor_msgs
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+# ROS-free core.
+add_library(carolo_filters_core src/shadow_filter.cpp)
+target_compile_options(carolo_filters_core PRIVATE -Wall -Wextra -O2)
+
+add_executable(scan_shadow_filter src/scan_shadow_filter_node.cpp)
+target_link_libraries(scan_shadow_filter carolo_filters_core ${catkin_LIBRARIES})
+add_dependencies(scan_shadow_filter ${catkin_EXPORTED_TARGETS})
+
+add_executable(bench_shadow_filter bench/bench_shadow_filter.cpp)
+target_link_libraries(bench_shadow_filter carolo_filters_core)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_shadow_filter test/test_shadow_filter.cpp)
+  target_link_libraries(test_shadow_filter carolo_filters_core gtest_main)
+endif()
+
+install(TARGETS carolo_filters_core scan_shadow_filter bench_shadow_filter
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,406 @@
+"""Planar extended Kalman filter with robot_localization's motion model, control term and update rules.
+
+State (two_d_mode): x, y, yaw in the world frame; vx, vy, vyaw and ax, ay in the body frame.
+Nothing here knows ROS: the node feeds `Measurement`s and control commands with stamps in seconds.
+
+Ordering rule for late data (documented in the README):
+- a measurement not newer than the previous one of the same source is rejected;
+- a measurement older than the filter time is, with `smooth_lagged_data`, fused after rewinding the
+  filter to the last state before it (if that state is within `history_length`), and otherwise rejected.
+"""
+
+from __future__ import annotations
+
+import bisect
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+X, Y, YAW, VX, VY, VYAW, AX, AY = range(8)
+STATE_SIZE = 8
+STATE_NAMES = ("x", "y", "yaw", "vx", "vy", "vyaw", "ax", "ay")
+
+# robot_localization's 15-variable order; in two_d_mode only these map to the planar state.
+RL_VARIABLES = (
+    "x",
+    "y",
+    "z",
+    "roll",
+    "pitch",
+    "yaw",
+    "vx",
+    "vy",
+    "vz",
+    "vroll",
+    "vpitch",
+    "vyaw",
+    "ax",
+    "ay",
+    "az",
+)
+RL_TO_STATE = {0: X, 1: Y, 5: YAW, 6: VX, 7: VY, 11: VYAW, 12: AX, 13: AY}
+# robot_localization's control_config order: vx vy vz vroll vpitch vyaw.
+CONTROL_VARIABLES = ("vx", "vy", "vz", "vroll", "vpitch", "vyaw")
+CONTROL_TO_STATE = {0: VX, 1: VY, 5: VYAW}
+
+# A timeout forecast is integrated in steps of this length [s], at most FORECAST_MAX_STEPS of them.
+FORECAST_STEP = 0.02
+FORECAST_MAX_STEPS = 50
+
+# robot_localization clamps tiny measurement variances so S stays invertible.
+MIN_MEASUREMENT_VARIANCE = 1e-9
+
+
+def wrap_angle(angle: float) -> float:
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+@dataclass
+class Measurement:
+    """Values of some state variables (`indices`) with their covariance, at `stamp` [s]."""
+
+    stamp: float
+    source: str
+    indices: np.ndarray
+    values: np.ndarray
+    covariance: np.ndarray
+    mahalanobis_threshold: float = math.inf
+
+
+@dataclass
+class ControlParams:
+    """robot_localization's control parameters, arrays over the planar state (VX, VY, VYAW used)."""
+
+    enabled: np.ndarray = field(default_factory=lambda: np.zeros(STATE_SIZE, dtype=bool))
+    timeout: float = 0.2
+    acceleration_limits: np.ndarray = field(default_factory=lambda: np.ones(STATE_SIZE))
+    deceleration_limits: np.ndarray = field(default_factory=lambda: np.ones(STATE_SIZE))
+    acceleration_gains: np.ndarray = field(default_factory=lambda: np.ones(STATE_SIZE))
+    deceleration_gains: np.ndarray = field(default_factory=lambda: np.ones(STATE_SIZE))
+
+
+@dataclass
+class FilterParams:
+    process_noise: np.ndarray
+    initial_covariance: np.ndarray
+    use_control: bool = False
+    control: ControlParams = field(default_factory=ControlParams)
+    sensor_timeout: float = 0.02
+    smooth_lagged_data: bool = False
+    history_length: float = 0.0
+
+
+def default_process_noise() -> np.ndarray:
+    """robot_localization's default process noise, planar variables."""
+    return np.diag([0.05, 0.05, 0.06, 0.025, 0.025, 0.02, 0.01, 0.01])
+
+
+def control_acceleration(
+    velocity: float,
+    command: float,
+    acceleration_limit: float,
+    acceleration_gain: float,
+    deceleration_limit: float,
+    deceleration_gain: float,
+) -> float:
+    """Acceleration the controller would apply to reach `command` from `velocity`.
+
+    Slowing down (towards zero, or through zero to the other sign) uses the deceleration limit and gain.
+    """
+    error = command - velocity
+    decelerating = abs(command) < abs(velocity) or command * velocity < 0.0
+    limit, gain = (
+        (deceleration_limit, deceleration_gain) if decelerating else (acceleration_limit, acceleration_gain)
+    )
+    return min(max(gain * error, -limit), limit)
+
+
+class PlanarEkf:
+    """The filter equations: predict with the control term, correct with a Mahalanobis gate."""
+
+    def __init__(self, process_noise: np.ndarray, initial_covariance: np.ndarray) -> None:
+        self.process_noise = np.asarray(process_noise, dtype=float)
+        self.state = np.zeros(STATE_SIZE)
+        self.covariance = np.array(initial_covariance, dtype=float)
+        self._identity = np.eye(STATE_SIZE)
+        self._jacobian = np.eye(STATE_SIZE)
+
+    def predict(
+        self, dt: float, control_accel: np.ndarray | None = None, control_mask: np.ndarray | None = None
+    ) -> None:
+        """Advance by dt seconds; controlled variables get the control acceleration (robot_localization)."""
+        s = self.state
+        if control_accel is not None and control_mask is not None:
+            if control_mask[VX]:
+                s[AX] = control_accel[VX]
+            if control_mask[VY]:
+                s[AY] = control_accel[VY]
+            if control_mask[VYAW]:
+                s[VYAW] += control_accel[VYAW] * dt
+        cy, sy = math.cos(s[YAW]), math.sin(s[YAW])
+        half_dt2 = 0.5 * dt * dt
+        vx, vy, ax, ay = s[VX], s[VY], s[AX], s[AY]
+        f = self._jacobian
+        f[X, VX], f[X, VY], f[X, AX], f[X, AY] = cy * dt, -sy * dt, cy * half_dt2, -sy * half_dt2
+        f[Y, VX], f[Y, VY], f[Y, AX], f[Y, AY] = sy * dt, cy * dt, sy * half_dt2, cy * half_dt2
+        f[YAW, VYAW] = dt
+        f[VX, AX] = dt
+        f[VY, AY] = dt
+        f[X, YAW] = (-sy * vx - cy * vy) * dt + (-sy * ax - cy * ay) * half_dt2
+        f[Y, YAW] = (cy * vx - sy * vy) * dt + (cy * ax - sy * ay) * half_dt2
+        s[X] += (cy * vx - sy * vy) * dt + (cy * ax - sy * ay) * half_dt2
+        s[Y] += (sy * vx + cy * vy) * dt + (sy * ax + cy * ay) * half_dt2
+        s[YAW] = wrap_angle(s[YAW] + s[VYAW] * dt)
+        s[VX] += ax * dt
+        s[VY] += ay * dt
+        p = f @ self.covariance @ f.T
+        p += self.process_noise * dt
+        self.covariance = p
+
+    def correct(self, m: Measurement) -> tuple[bool, float]:
+        """Fuse m unless its squared Mahalanobis distance reaches threshold²; (accepted, distance²)."""
+        idx = m.indices
+        r = np.array(m.covariance, dtype=float)
+        diag = np.abs(np.diagonal(r))
+        np.fill_diagonal(r, np.maximum(diag, MIN_MEASUREMENT_VARIANCE))
+        innovation = m.values - self.state[idx]
+        for k, i in enumerate(idx):
+            if i == YAW:
+                innovation[k] = wrap_angle(innovation[k])
+        p = self.covariance
+        pht = p[:, idx]
+        s_inv = np.linalg.inv(pht[idx, :] + r)
+        distance2 = float(innovation @ s_inv @ innovation)
+        if distance2 >= m.mahalanobis_threshold * m.mahalanobis_threshold:
+            return False, distance2
+        gain = pht @ s_inv
+        self.state += gain @ innovation
+        self.state[YAW] = wrap_angle(self.state[YAW])
+        # Joseph form keeps P symmetric positive definite even with a suboptimal gain.
+        ikh = self._identity.copy()
+        ikh[:, idx] -= gain
+        self.covariance = ikh @ p @ ikh.T + gain @ r @ gain.T
+        return True, distance2
+
+
+@dataclass
+class Rejection:
+    source: str
+    stamp: float
+    reason: str
+
+
+@dataclass
+class CycleReport:
+    fused: int = 0
+    rejections: list[Rejection] = field(default_factory=list)
+    rewound: bool = False
+    predicted_without_measurement: bool = False
+
+
+class LocalizationFilter:
+    """Queues measurements and controls, fuses them in stamp order, rewinds for late data, times out."""
+
+    def __init__(self, params: FilterParams) -> None:
+        self.params = params
+        self.ekf = PlanarEkf(params.process_noise, params.initial_covariance)
+        self.initialized = False
+        self.time = 0.0
+        # The estimate to publish: the filter's, or its forecast after a sensor timeout.
+        self.output_time = 0.0
+        self.output_state = self.ekf.state
+        self.output_covariance = self.ekf.covariance
+        self._queue: list[tuple[float, int, Measurement]] = []
+        self._sequence = 0
+        self._last_stamp_by_source: dict[str, float] = {}
+        self._last_arrival_by_source: dict[str, float] = {}
+        # History for smooth_lagged_data: after fusing _history[i] the filter was _snapshots[i].
+        self._history: list[Measurement] = []
+        self._snapshots: list[tuple[float, np.ndarray, np.ndarray]] = []
+        self._control_stamps: list[float] = []
+        self._controls: list[np.ndarray] = []
+
+    # -- inputs -------------------------------------------------------------------------------
+    def enqueue(self, m: Measurement, arrival: float | None = None) -> Rejection | None:
+        """Queue m for the next cycle; a message not newer than its source's previous one is rejected."""
+        previous = self._last_stamp_by_source.get(m.source)
+        self._last_arrival_by_source[m.source] = m.stamp if arrival is None else arrival
+        if previous is not None and m.stamp <= previous:
+            return Rejection(
+                m.source,
+                m.stamp,
+                f"stamp {m.stamp:.4f} is not newer than the previous {m.source} message ({previous:.4f})",
+            )
+        self._last_stamp_by_source[m.source] = m.stamp
+        self._queue.append((m.stamp, self._sequence, m))
+        self._sequence += 1
+        return None
+
+    def set_control(self, stamp: float, command: Sequence[float]) -> None:
+        """A velocity command (vx, vy, vyaw) valid from `stamp` on."""
+        u = np.zeros(STATE_SIZE)
+        u[VX], u[VY], u[VYAW] = command
+        i = bisect.bisect_right(self._control_stamps, stamp)
+        self._control_stamps.insert(i, stamp)
+        self._controls.insert(i, u)
+
+    def silent_sources(self, now: float, timeout: float) -> list[tuple[str, float]]:
+        """Sources that delivered before but nothing for `timeout` seconds: (source, silence)."""
+        return [(s, now - t) for s, t in self._last_arrival_by_source.items() if now - t > timeout]
+
+    # -- filter cycle -------------------------------------------------------------------------
+    def update(self, now: float) -> CycleReport:
+        """Fuse everything queued (oldest first); if nothing arrived for sensor_timeout, forecast to `now`."""
+        report = CycleReport()
+        pending = sorted(self._queue, key=lambda e: (e[0], e[1]))
+        self._queue.clear()
+        if pending and self.initialized and pending[0][0] < self.time:
+            pending = self._handle_late(pending, report)
+        for _, _, m in pending:
+            self._fuse(m, report)
+        self.output_time, self.output_state, self.output_covariance = (
+            self.time, self.ekf.state, self.ekf.covariance)
+        last_arrival = max(self._last_arrival_by_source.values(), default=-math.inf)
+        if self.initialized and now > self.time and now - last_arrival >= self.params.sensor_timeout:
+            self._forecast(now)
+            report.predicted_without_measurement = True
+        self._prune()
+        return report
+
+    def _forecast(self, t: float) -> None:
+        """Output predicted to t; the filter itself stays at its last measurement so that data merely
+        delayed in transport is still fused in order (robot_localization commits this prediction)."""
+        saved = (self.time, self.ekf.state.copy(), self.ekf.covariance.copy())
+        # Steps so the control term re-evaluates the command along the way; at most 50 per forecast.
+        steps = max(1, min(FORECAST_MAX_STEPS, math.ceil((t - self.time) / FORECAST_STEP)))
+        start = self.time
+        for k in range(1, steps + 1):
+            self._predict_to(start + (t - start) * k / steps)
+        self.output_time, self.output_state, self.output_covariance = t, self.ekf.state, self.ekf.covariance
+        self.time, self.ekf.state, self.ekf.covariance = saved
+
+    def _handle_late(
+        self, pending: list[tuple[float, int, Measurement]], report: CycleReport
+    ) -> list[tuple[float, int, Measurement]]:
+        """Rewind for late measurements within the history; reject the ones that cannot be fused."""
+        can_rewind = self.params.smooth_lagged_data and bool(self._history)
+        oldest_kept = self._history[0].stamp if can_rewind else self.time
+        kept = []
+        for entry in pending:
+            stamp, _, m = entry
+            if stamp < oldest_kept:
+                why = (
+                    "older than the kept history (history_length)"
+                    if self.params.smooth_lagged_data
+                    else "smooth_lagged_data is off"
+                )
+                report.rejections.append(
+                    Rejection(
+                        m.source,
+                        stamp,
+                        f"stamp {stamp:.4f} is {self.time - stamp:.4f} s older than the "
+                        f"filter time {self.time:.4f} ({why})",
+                    )
+                )
+            else:
+                kept.append(entry)
+        if not kept or kept[0][0] >= self.time:
+            return kept
+        stamps = [h.stamp for h in self._history]
+        i = bisect.bisect_right(stamps, kept[0][0]) - 1
+        self.time, state, cov = self._snapshots[i]
+        self.ekf.state = state.copy()
+        self.ekf.covariance = cov.copy()
+        replay = [(h.stamp, -1, h) for h in self._history[i + 1 :]]
+        del self._history[i + 1 :]
+        del self._snapshots[i + 1 :]
+        report.rewound = True
+        return sorted(replay + kept, key=lambda e: (e[0], e[1]))
+
+    def _fuse(self, m: Measurement, report: CycleReport) -> None:
+        if not self.initialized:
+            self._initialize(m)
+            report.fused += 1
+            self._remember(m)
+            return
+        self._predict_to(m.stamp)
+        accepted, distance2 = self.ekf.correct(m)
+        if accepted:
+            report.fused += 1
+        else:
+            report.rejections.append(
+                Rejection(
+                    m.source,
+                    m.stamp,
+                    f"Mahalanobis distance {math.sqrt(distance2):.2f} exceeds the rejection "
+                    f"threshold {m.mahalanobis_threshold:g}",
+                )
+            )
+        self._remember(m)
+
+    def _initialize(self, m: Measurement) -> None:
+        """robot_localization starts at the first measurement: its variables and covariance are taken."""
+        self.ekf.state[m.indices] = m.values
+        cov = self.ekf.covariance
+        cov[np.ix_(m.indices, m.indices)] = m.covariance
+        self.time = m.stamp
+        self.initialized = True
+
+    def _remember(self, m: Measurement) -> None:
+        if self.params.smooth_lagged_data:
+            self._history.append(m)
+            self._snapshots.append((self.time, self.ekf.state.copy(), self.ekf.covariance.copy()))
+
+    def _predict_to(self, t: float) -> None:
+        dt = t - self.time
+        if dt <= 0.0:
+            return
+        if self.params.use_control:
+            accel = self._control_acceleration(t)
+            self.ekf.predict(dt, accel, self.params.control.enabled)
+        else:
+            self.ekf.predict(dt)
+        self.time = t
+
+    def command_at(self, t: float) -> np.ndarray:
+        """The latest command issued at or before t, or zero if it is older than control_timeout."""
+        i = bisect.bisect_right(self._control_stamps, t) - 1
+        if i < 0 or t - self._control_stamps[i] >= self.params.control.timeout:
+            return np.zeros(STATE_SIZE)
+        return self._controls[i]
+
+    def _control_acceleration(self, t: float) -> np.ndarray:
+        c = self.params.control
+        u = self.command_at(t)
+        accel = np.zeros(STATE_SIZE)
+        state = self.ekf.state
+        for i in (VX, VY, VYAW):
+            if c.enabled[i]:
+                accel[i] = control_acceleration(
+                    state[i],
+                    u[i],
+                    c.acceleration_limits[i],
+                    c.acceleration_gains[i],
+                    c.deceleration_limits[i],
+                    c.deceleration_gains[i],
+                )
+        return accel
+
+    def _prune(self) -> None:
+        """Forget controls and history older than the horizon behind the filter (not the clock) time."""
+        now = self.time
+        horizon = now - max(self.params.history_length, self.params.control.timeout)
+        n = bisect.bisect_left(self._control_stamps, horizon) - 1
+        if n > 0:
+            del self._control_stamps[:n]
+            del self._controls[:n]
+        if self._history:
+            keep_from = 0
+            limit = now - self.params.history_length
+            while keep_from < len(self._history) - 1 and self._history[keep_from + 1].stamp < limit:
+                keep_from += 1
+            if keep_from:
+                del self._history[:keep_from]
+                del self._snapshots[:keep_from]

@@ -1,0 +1,489 @@
+"""Turns odometry and IMU readings into filter measurements the way robot_localization configures them.
+
+Each sensor has a 15-boolean mask in robot_localization's order (x y z roll pitch yaw vx vy vz vroll
+vpitch vyaw ax ay az); only the planar variables are used. Non-finite fields are dropped one by one, a
+frame the frame resolver does not know drops the part of the message given in it; every drop is
+reported as a `Problem` the node logs (throttled) so bad input is visible but never fatal.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from carolo_localization.ekf import (
+    RL_TO_STATE,
+    RL_VARIABLES,
+    VX,
+    VY,
+    VYAW,
+    YAW,
+    Measurement,
+    X,
+    Y,
+    wrap_angle,
+)
+
+GRAVITY = 9.80665
+
+# A frame's pose in the base frame: (rotation 3x3, translation 3), or None when it is unknown.
+FrameResolver = Callable[[str], "tuple[np.ndarray, np.ndarray] | None"]
+
+
+@dataclass
+class Problem:
+    key: str  # stable identity for throttling, e.g. "odom0 frame"
+    text: str
+
+
+@dataclass
+class Conversion:
+    measurements: list[Measurement] = field(default_factory=list)
+    problems: list[Problem] = field(default_factory=list)
+
+
+@dataclass
+class SensorConfig:
+    name: str
+    topic: str
+    mask: Sequence[bool]
+    differential: bool = False
+    relative: bool = False
+    pose_rejection_threshold: float = math.inf
+    twist_rejection_threshold: float = math.inf
+    linear_acceleration_rejection_threshold: float = math.inf
+    remove_gravitational_acceleration: bool = False
+    queue_size: int = 10
+
+    def fused(self, *rl_indices: int) -> list[int]:
+        return [i for i in rl_indices if self.mask[i]]
+
+
+def quaternion_to_matrix(q: Sequence[float]) -> np.ndarray:
+    """Rotation matrix of the quaternion (x, y, z, w); normalises it."""
+    x, y, z, w = q
+    n = x * x + y * y + z * z + w * w
+    s = 2.0 / n
+    return np.array(
+        [
+            [1.0 - s * (y * y + z * z), s * (x * y - z * w), s * (x * z + y * w)],
+            [s * (x * y + z * w), 1.0 - s * (x * x + z * z), s * (y * z - x * w)],
+            [s * (x * z - y * w), s * (y * z + x * w), 1.0 - s * (x * x + y * y)],
+        ]
+    )
+
+
+def yaw_of(rotation: np.ndarray) -> float:
+    return math.atan2(rotation[1, 0], rotation[0, 0])
+
+
+def _valid_quaternion(q: Sequence[float]) -> bool:
+    return all(math.isfinite(c) for c in q) and sum(c * c for c in q) > 1e-12
+
+
+def _rotate_cov3(rotation: np.ndarray, cov9: Sequence[float]) -> np.ndarray:
+    return _rotate_covariance(rotation, np.asarray(cov9, dtype=float).reshape(3, 3))
+
+
+def _rotate_covariance(rotation: np.ndarray, cov: np.ndarray) -> np.ndarray:
+    """R C R^T; a variance that depends on a non-finite input entry comes out NaN (so it is dropped)."""
+    bad = ~np.isfinite(cov)
+    if not bad.any():
+        return rotation @ cov @ rotation.T
+    bad_rows = bad.any(axis=0) | bad.any(axis=1)
+    clean = np.where(bad_rows[:, None] | bad_rows[None, :], 0.0, cov)
+    out = rotation @ clean @ rotation.T
+    dependent = (np.abs(rotation[:, bad_rows]) > 1e-12).any(axis=1)
+    out[dependent, :] = 0.0
+    out[:, dependent] = 0.0
+    out[dependent, dependent] = math.nan
+    return out
+
+
+# Planar variables: robot_localization index → (state index, index in a 6x6 pose/twist covariance).
+_POSE_FIELDS = {0: (X, 0), 1: (Y, 1), 5: (YAW, 5)}
+_TWIST_FIELDS = {6: (VX, 0), 7: (VY, 1), 11: (VYAW, 5)}
+
+
+def _measurement(
+    source: str,
+    stamp: float,
+    values: dict[int, float],
+    cov: np.ndarray,
+    cov_index: dict[int, int],
+    threshold: float,
+    problems: list[Problem],
+) -> Measurement | None:
+    """Build a measurement of the finite fields; each non-finite value or variance is dropped and reported."""
+    keep = []
+    for rl, value in values.items():
+        var = cov[cov_index[rl], cov_index[rl]]
+        if not math.isfinite(value) or not math.isfinite(var):
+            problems.append(
+                Problem(
+                    f"{source} {RL_VARIABLES[rl]} nonfinite",
+                    f"{source}: {RL_VARIABLES[rl]} = {value}, variance {var}: non-finite field dropped",
+                )
+            )
+        else:
+            keep.append(rl)
+    if not keep:
+        return None
+    ci = [cov_index[rl] for rl in keep]
+    sub = cov[np.ix_(ci, ci)]
+    if not np.all(np.isfinite(sub)):
+        sub = np.diag(np.diagonal(sub))
+    return Measurement(
+        stamp,
+        source,
+        np.array([RL_TO_STATE[rl] for rl in keep]),
+        np.array([values[rl] for rl in keep]),
+        sub,
+        threshold,
+    )
+
+
+class OdometryConverter:
+    """nav_msgs/Odometry: pose in `world_frame`, twist in the child frame (resolved to the base frame)."""
+
+    def __init__(self, config: SensorConfig, world_frame: str, frames: FrameResolver) -> None:
+        self.config = config
+        self.world_frame = world_frame
+        self.frames = frames
+        self._first_pose: tuple[float, float, float] | None = None
+        self._previous_pose: tuple[float, tuple[float, float, float], np.ndarray] | None = None
+        self._pose_fields = config.fused(0, 1, 5)
+        self._twist_fields = config.fused(6, 7, 11)
+
+    def convert(
+        self,
+        stamp: float,
+        frame_id: str,
+        child_frame_id: str,
+        position: Sequence[float],
+        orientation: Sequence[float],
+        pose_covariance: Sequence[float],
+        linear: Sequence[float],
+        angular: Sequence[float],
+        twist_covariance: Sequence[float],
+    ) -> Conversion:
+        out = Conversion()
+        name = self.config.name
+        if self._pose_fields:
+            if frame_id != self.world_frame:
+                out.problems.append(
+                    Problem(
+                        f"{name} pose frame {frame_id}",
+                        f"{name}: pose in unknown frame '{frame_id}' (expected world_frame "
+                        f"'{self.world_frame}'): pose dropped",
+                    )
+                )
+            else:
+                self._convert_pose(stamp, position, orientation, pose_covariance, out)
+        if self._twist_fields:
+            self._convert_twist(stamp, child_frame_id, linear, angular, twist_covariance, out)
+        return out
+
+    def _convert_pose(
+        self,
+        stamp: float,
+        position: Sequence[float],
+        orientation: Sequence[float],
+        pose_covariance: Sequence[float],
+        out: Conversion,
+    ) -> None:
+        name = self.config.name
+        yaw = yaw_of(quaternion_to_matrix(orientation)) if _valid_quaternion(orientation) else math.nan
+        pose = (float(position[0]), float(position[1]), yaw)
+        cov = np.asarray(pose_covariance, dtype=float).reshape(6, 6)
+        if self.config.relative:
+            if self._first_pose is None:
+                if not all(math.isfinite(v) for v in pose):
+                    out.problems.append(
+                        Problem(f"{name} pose nonfinite", f"{name}: non-finite first pose {pose}: dropped")
+                    )
+                    return
+                self._first_pose = pose
+            pose = _relative(self._first_pose, pose)
+        if self.config.differential:
+            self._convert_differential(stamp, pose, cov, out)
+            return
+        values = {rl: pose[{0: 0, 1: 1, 5: 2}[rl]] for rl in self._pose_fields}
+        m = _measurement(
+            f"{name} pose",
+            stamp,
+            values,
+            cov,
+            {rl: _POSE_FIELDS[rl][1] for rl in values},
+            self.config.pose_rejection_threshold,
+            out.problems,
+        )
+        if m is not None:
+            out.measurements.append(m)
+
+    def _convert_differential(
+        self, stamp: float, pose: tuple[float, float, float], cov: np.ndarray, out: Conversion
+    ) -> None:
+        """robot_localization's differential mode: consecutive poses become a body-frame velocity."""
+        if not all(math.isfinite(v) for v in pose):
+            out.problems.append(
+                Problem(
+                    f"{self.config.name} pose nonfinite",
+                    f"{self.config.name}: non-finite pose {pose}: dropped",
+                )
+            )
+            return
+        previous = self._previous_pose
+        self._previous_pose = (stamp, pose, cov)
+        if previous is None or stamp <= previous[0]:
+            return
+        dt = stamp - previous[0]
+        dx, dy, dyaw = _relative(previous[1], pose)
+        twist = {6: dx / dt, 7: dy / dt, 11: dyaw / dt}
+        values = {rl + 6: twist[rl + 6] for rl in (0, 1, 5) if self.config.mask[rl]}
+        # Independent pose errors add; the difference is expressed in the previous body frame.
+        c, s = math.cos(previous[1][2]), math.sin(previous[1][2])
+        rot = np.eye(6)
+        rot[:2, :2] = [[c, s], [-s, c]]
+        tcov = rot @ (cov + previous[2]) @ rot.T / (dt * dt)
+        m = _measurement(
+            f"{self.config.name} pose",
+            stamp,
+            values,
+            tcov,
+            {rl: _TWIST_FIELDS[rl][1] for rl in values},
+            self.config.pose_rejection_threshold,
+            out.problems,
+        )
+        if m is not None:
+            out.measurements.append(m)
+
+    def _convert_twist(
+        self,
+        stamp: float,
+        child_frame_id: str,
+        linear: Sequence[float],
+        angular: Sequence[float],
+        twist_covariance: Sequence[float],
+        out: Conversion,
+    ) -> None:
+        name = self.config.name
+        frame = self.frames(child_frame_id)
+        if frame is None:
+            out.problems.append(
+                Problem(
+                    f"{name} twist frame {child_frame_id}",
+                    f"{name}: twist in unknown frame '{child_frame_id}' "
+                    "(no transform to the base frame): twist dropped",
+                )
+            )
+            return
+        rotation, translation = frame
+        # Rigid body: the sensor point moves with v_base + omega x r, so remove the lever-arm term:
+        # v_base = R v + [r]x R omega, omega_base = R omega.
+        transform = np.zeros((6, 6))
+        transform[:3, :3] = rotation
+        transform[:3, 3:] = _skew(translation) @ rotation
+        transform[3:, 3:] = rotation
+        raw = np.concatenate([np.asarray(linear, dtype=float), np.asarray(angular, dtype=float)])
+        moved = _transform_finite(transform, raw)
+        velocity, omega = moved[:3], moved[3:]
+        rot6 = np.zeros((6, 6))
+        rot6[:3, :3] = rotation
+        rot6[3:, 3:] = rotation
+        cov = _rotate_covariance(rot6, np.asarray(twist_covariance, dtype=float).reshape(6, 6))
+        twist = {6: velocity[0], 7: velocity[1], 11: omega[2]}
+        values = {rl: float(twist[rl]) for rl in self._twist_fields}
+        m = _measurement(
+            f"{name} twist",
+            stamp,
+            values,
+            cov,
+            {rl: _TWIST_FIELDS[rl][1] for rl in values},
+            self.config.twist_rejection_threshold,
+            out.problems,
+        )
+        if m is not None:
+            out.measurements.append(m)
+
+
+class ImuConverter:
+    """sensor_msgs/Imu in its own frame: yaw (orientation), yaw rate and planar linear acceleration."""
+
+    def __init__(self, config: SensorConfig, frames: FrameResolver) -> None:
+        self.config = config
+        self.frames = frames
+        self._first_yaw: float | None = None
+        self._previous_yaw: tuple[float, float, float] | None = None
+
+    def convert(
+        self,
+        stamp: float,
+        frame_id: str,
+        orientation: Sequence[float],
+        orientation_covariance: Sequence[float],
+        angular_velocity: Sequence[float],
+        angular_velocity_covariance: Sequence[float],
+        linear_acceleration: Sequence[float],
+        linear_acceleration_covariance: Sequence[float],
+    ) -> Conversion:
+        out = Conversion()
+        name = self.config.name
+        frame = self.frames(frame_id)
+        if frame is None:
+            out.problems.append(
+                Problem(
+                    f"{name} frame {frame_id}",
+                    f"{name}: IMU message in unknown frame '{frame_id}' "
+                    "(no transform to the base frame): dropped",
+                )
+            )
+            return out
+        mount = frame[0]  # rotation of the IMU frame in the base frame
+        mask = self.config.mask
+        # orientation_covariance[0] == -1 is the sensor_msgs/Imu convention for "no orientation".
+        has_orientation = orientation_covariance[0] != -1.0
+        world_imu = quaternion_to_matrix(orientation) if _valid_quaternion(orientation) else None
+        if mask[5] and has_orientation:
+            self._orientation(stamp, world_imu, mount, orientation_covariance, out)
+        if mask[11] and angular_velocity_covariance[0] != -1.0:
+            omega = _transform_finite(mount, np.asarray(angular_velocity, dtype=float))
+            cov = _rotate_cov3(mount, angular_velocity_covariance)
+            full = np.zeros((6, 6))
+            full[5, 5] = cov[2, 2]
+            m = _measurement(
+                f"{name} twist",
+                stamp,
+                {11: float(omega[2])},
+                full,
+                {11: 5},
+                self.config.twist_rejection_threshold,
+                out.problems,
+            )
+            if m is not None:
+                out.measurements.append(m)
+        accel_fields = self.config.fused(12, 13)
+        if accel_fields and linear_acceleration_covariance[0] != -1.0:
+            self._acceleration(
+                stamp,
+                world_imu,
+                mount,
+                linear_acceleration,
+                linear_acceleration_covariance,
+                accel_fields,
+                out,
+            )
+        return out
+
+    def _orientation(
+        self,
+        stamp: float,
+        world_imu: np.ndarray | None,
+        mount: np.ndarray,
+        covariance: Sequence[float],
+        out: Conversion,
+    ) -> None:
+        name = self.config.name
+        yaw = yaw_of(world_imu @ mount.T) if world_imu is not None else math.nan
+        var = _rotate_cov3(mount, covariance)[2, 2]
+        if self.config.relative and math.isfinite(yaw):
+            if self._first_yaw is None:
+                self._first_yaw = yaw
+            yaw = wrap_angle(yaw - self._first_yaw)
+        cov = np.zeros((6, 6))
+        cov[5, 5] = var
+        if self.config.differential:
+            previous = self._previous_yaw
+            if math.isfinite(yaw):
+                self._previous_yaw = (stamp, yaw, var)
+            if previous is None or not math.isfinite(yaw) or stamp <= previous[0]:
+                return
+            dt = stamp - previous[0]
+            cov[5, 5] = (var + previous[2]) / (dt * dt)
+            m = _measurement(
+                f"{name} pose",
+                stamp,
+                {11: wrap_angle(yaw - previous[1]) / dt},
+                cov,
+                {11: 5},
+                self.config.pose_rejection_threshold,
+                out.problems,
+            )
+        else:
+            m = _measurement(
+                f"{name} pose",
+                stamp,
+                {5: yaw},
+                cov,
+                {5: 5},
+                self.config.pose_rejection_threshold,
+                out.problems,
+            )
+        if m is not None:
+            out.measurements.append(m)
+
+    def _acceleration(
+        self,
+        stamp: float,
+        world_imu: np.ndarray | None,
+        mount: np.ndarray,
+        linear_acceleration: Sequence[float],
+        covariance: Sequence[float],
+        fields: list[int],
+        out: Conversion,
+    ) -> None:
+        name = self.config.name
+        accel = np.asarray(linear_acceleration, dtype=float)
+        if self.config.remove_gravitational_acceleration:
+            if world_imu is None:
+                out.problems.append(
+                    Problem(
+                        f"{name} gravity",
+                        f"{name}: no valid orientation to remove gravity: acceleration dropped",
+                    )
+                )
+                return
+            # A resting accelerometer reads +g along the world's up axis (specific force).
+            accel = accel - world_imu.T @ np.array([0.0, 0.0, GRAVITY])
+        base_accel = _transform_finite(mount, accel)
+        cov3 = _rotate_cov3(mount, covariance)
+        full = np.zeros((6, 6))
+        full[:2, :2] = cov3[:2, :2]
+        values = {rl: float(base_accel[rl - 12]) for rl in fields}
+        m = _measurement(
+            f"{name} acceleration",
+            stamp,
+            values,
+            full,
+            {12: 0, 13: 1},
+            self.config.linear_acceleration_rejection_threshold,
+            out.problems,
+        )
+        if m is not None:
+            out.measurements.append(m)
+
+
+def _skew(v: np.ndarray) -> np.ndarray:
+    return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+
+
+def _transform_finite(matrix: np.ndarray, vector: np.ndarray) -> np.ndarray:
+    """matrix @ vector where an output is NaN only if it depends on a non-finite input component."""
+    bad = ~np.isfinite(vector)
+    if not bad.any():
+        return matrix @ vector
+    out = matrix @ np.where(bad, 0.0, vector)
+    out[(np.abs(matrix[:, bad]) > 1e-12).any(axis=1)] = math.nan
+    return out
+
+
+def _relative(
+    origin: tuple[float, float, float], pose: tuple[float, float, float]
+) -> tuple[float, float, float]:
+    """pose expressed in the frame of origin (planar)."""
+    c, s = math.cos(origin[2]), math.sin(origin[2])
+    dx, dy = pose[0] - origin[0], pose[1] - origin[1]
+    return (c * dx + s * dy, -s * dx + c * dy, wrap_angle(pose[2] - origin[2]))

@@ -1,0 +1,1 @@
+"""MarkFreeSpace: road-marking and lidar points for the costmaps and SLAM."""

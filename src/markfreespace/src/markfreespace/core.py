@@ -1,0 +1,232 @@
+"""The MarkFreeSpace algorithm without ROS: points from the road lines and the scan, and the cost
+discs for the dynamic cost layer.
+
+Frames: everything here is in one frame (base_footprint, x forward, y left); the node does the
+time synchronisation and transforms before calling these functions.
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+# The names of the dynamic cost layer's channels, in the order the cloud carries them.
+CHANNELS = ("InflationRadius", "MaxCost", "MinCost")
+
+
+@dataclass
+class Params:
+    """The node's tuning knobs (thesis table 4.2) with the original defaults."""
+
+    MaxCost: float = 150.0  # cost at the left border, 0..254
+    MinCost: float = 20.0  # cost at the rim of the left inflation, 0..254 (below the planner's neutral 50)
+    LeftInflation: float = 0.5  # fraction of the right lane the left inflation reaches into, 0..1
+    RightRemoval: float = 0.4  # fraction of the right lane width cleared around the right border, 0..1
+    ObstacleRemoval: float = 1.2  # radius of the cost-free zone around obstacles on the road [m], 0..2
+    InflPointDistance: float = 0.0  # spacing of inflated left-border points [m], 0 = only the last point
+    ClearPointDistance: float = 0.5  # spacing of clearing points [m], 0 = only the last point
+    sample_step: float = 0.05  # spacing of the points sampled on each road line [m]
+
+
+@dataclass
+class Line:
+    """A road line: y = sum(coefficients[i] * x**i), valid for x in [x_min, x_max]."""
+
+    coefficients: Sequence[float] = ()
+    x_min: float = 0.0
+    x_max: float = 0.0
+    valid: bool = False
+
+    def y(self, x: np.ndarray) -> np.ndarray:
+        coefficients = np.asarray(self.coefficients, dtype=float)
+        return np.polynomial.polynomial.polyval(np.asarray(x, dtype=float), coefficients)
+
+    def covers(self, x: np.ndarray) -> np.ndarray:
+        x = np.asarray(x, dtype=float)
+        return (x >= self.x_min) & (x <= self.x_max)
+
+
+@dataclass
+class Road:
+    """The parts of carolo_msgs/Road that MarkFreeSpace uses."""
+
+    found: bool = False
+    left: Line = field(default_factory=Line)
+    middle: Line = field(default_factory=Line)
+    right: Line = field(default_factory=Line)
+    lane_width_left: float = 0.0
+    lane_width_right: float = 0.0
+
+
+@dataclass
+class Discs:
+    """Cost discs for the dynamic cost layer: marking discs first, clearing discs (MaxCost 0) last."""
+
+    xy: np.ndarray  # (N, 2)
+    radius: np.ndarray  # (N,)
+    max_cost: np.ndarray  # (N,)
+    min_cost: np.ndarray  # (N,)
+
+    @staticmethod
+    def empty() -> Discs:
+        return Discs(np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0))
+
+    def __len__(self) -> int:
+        return len(self.radius)
+
+    def extend(self, xy: np.ndarray, radius: float, max_cost: float, min_cost: float) -> Discs:
+        n = len(xy)
+        return Discs(
+            np.vstack([self.xy, np.asarray(xy, dtype=float).reshape(-1, 2)]),
+            np.concatenate([self.radius, np.full(n, radius)]),
+            np.concatenate([self.max_cost, np.full(n, max_cost)]),
+            np.concatenate([self.min_cost, np.full(n, min_cost)]),
+        )
+
+
+def line_problem(name: str, line: Line) -> str | None:
+    """Why a line marked valid cannot be used, or None."""
+    if not line.valid:
+        return None
+    coefficients = np.asarray(line.coefficients, dtype=float)
+    if coefficients.size == 0:
+        return f"{name} is valid but has no coefficients"
+    if not np.all(np.isfinite(coefficients)):
+        return f"{name} has a NaN/inf coefficient {list(coefficients)}"
+    if not (math.isfinite(line.x_min) and math.isfinite(line.x_max)) or line.x_min > line.x_max:
+        return f"{name} has an invalid domain [{line.x_min}, {line.x_max}]"
+    return None
+
+
+def sanitize_road(road: Road) -> tuple[Road, list[str]]:
+    """The road with unusable lines marked invalid, and the problems found (for warnings)."""
+    problems: list[str] = []
+    if not road.found:
+        return road, ["road not found (found=false)"]
+    lines = {}
+    for name in ("left", "middle", "right"):
+        line: Line = getattr(road, name)
+        problem = line_problem(f"line {name}", line)
+        if problem is not None:
+            problems.append(problem)
+            line = Line(line.coefficients, line.x_min, line.x_max, False)
+        lines[name] = line
+    widths_ok = all(math.isfinite(w) and w > 0.0 for w in (road.lane_width_left, road.lane_width_right))
+    if not widths_ok:
+        problems.append(
+            f"lane widths left {road.lane_width_left}, right {road.lane_width_right} are not positive numbers"
+        )
+    clean = Road(road.found, lines["left"], lines["middle"], lines["right"], road.lane_width_left,
+                 road.lane_width_right)
+    return clean, problems
+
+
+def widths_usable(road: Road) -> bool:
+    return all(math.isfinite(w) and w > 0.0 for w in (road.lane_width_left, road.lane_width_right))
+
+
+def sample_line(line: Line, step: float) -> np.ndarray:
+    """Points on a valid line from x_min to x_max (both included), about `step` apart in x."""
+    if not line.valid:
+        return np.zeros((0, 2))
+    span = line.x_max - line.x_min
+    count = max(int(math.ceil(span / step - 1e-9)), 0) + 1 if step > 0 else 1
+    xs = np.linspace(line.x_min, line.x_max, count) if count > 1 else np.array([line.x_max])
+    return np.column_stack([xs, line.y(xs)])
+
+
+def thin_from_end(points: np.ndarray, min_distance: float) -> np.ndarray:
+    """Keeps the last point, then walking back every point at least min_distance from the last kept
+    one; min_distance <= 0 keeps only the last point. Returns them in their original order."""
+    if len(points) == 0:
+        return points.reshape(0, 2)
+    kept = [len(points) - 1]
+    if min_distance > 0:
+        for k in range(len(points) - 2, -1, -1):
+            if np.hypot(*(points[k] - points[kept[-1]])) >= min_distance:
+                kept.append(k)
+    return points[sorted(kept)]
+
+
+def on_right_lane(points: np.ndarray, middle: Line, right: Line) -> np.ndarray:
+    """Mask of points strictly between the detected right border and middle line, inside both
+    lines' domains. False everywhere if either line is missing."""
+    points = np.asarray(points, dtype=float).reshape(-1, 2)
+    if not (middle.valid and right.valid) or len(points) == 0:
+        return np.zeros(len(points), dtype=bool)
+    x, y = points[:, 0], points[:, 1]
+    inside_domain = middle.covers(x) & right.covers(x)
+    return inside_domain & (y > right.y(x)) & (y < middle.y(x))
+
+
+def marking_points(road: Road, step: float) -> np.ndarray:
+    """Points for the obstacle layer (NavPointData): the left and right borders. The dashed middle
+    line is left out: it must stay crossable for overtaking."""
+    if not road.found:
+        return np.zeros((0, 2))
+    return np.vstack([sample_line(road.left, step), sample_line(road.right, step)])
+
+
+def slam_road_points(road: Road, step: float) -> np.ndarray:
+    """Road points for SLAM: all three markings."""
+    if not road.found:
+        return np.zeros((0, 2))
+    return np.vstack([sample_line(line, step) for line in (road.left, road.middle, road.right)])
+
+
+def scan_points(ranges: Sequence[float], angle_min: float, angle_increment: float, range_min: float,
+                range_max: float) -> tuple[np.ndarray, int]:
+    """Cartesian points (scan frame) of the valid beams, and the number of invalid beams (NaN,
+    inf, outside [range_min, range_max])."""
+    r = np.asarray(ranges, dtype=float)
+    angles = angle_min + angle_increment * np.arange(len(r))
+    with np.errstate(invalid="ignore"):
+        valid = np.isfinite(r) & (r >= range_min) & (r <= range_max)
+    points = np.column_stack([r[valid] * np.cos(angles[valid]), r[valid] * np.sin(angles[valid])])
+    return points, int(len(r) - valid.sum())
+
+
+def transform_points(points: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """Applies a 4x4 homogeneous transform to planar points (z = 0); returns x, y, z."""
+    points = np.asarray(points, dtype=float).reshape(-1, 2)
+    homogeneous = np.column_stack([points, np.zeros(len(points)), np.ones(len(points))])
+    return (homogeneous @ np.asarray(matrix, dtype=float).T)[:, :3]
+
+
+def dynamic_discs(road: Road, obstacles: np.ndarray, params: Params) -> Discs:
+    """The dynamic cost layer's discs:
+    - left border, thinned by InflPointDistance: radius laneWidthLeft + laneWidthRight * LeftInflation,
+      cost MaxCost falling to MinCost;
+    - right border, thinned by ClearPointDistance: radius laneWidthRight * RightRemoval, cleared;
+    - lidar points on the right lane (between the detected right border and middle line), thinned by
+      ClearPointDistance: radius ObstacleRemoval, cleared.
+    Clearing discs come last so that nothing painted after them overrides them."""
+    discs = Discs.empty()
+    if not road.found or not widths_usable(road):
+        return discs
+    left = thin_from_end(sample_line(road.left, params.sample_step), params.InflPointDistance)
+    discs = discs.extend(left, road.lane_width_left + road.lane_width_right * params.LeftInflation,
+                         params.MaxCost, params.MinCost)
+    right = thin_from_end(sample_line(road.right, params.sample_step), params.ClearPointDistance)
+    discs = discs.extend(right, road.lane_width_right * params.RightRemoval, 0.0, 0.0)
+    obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 2)
+    on_road = obstacles[on_right_lane(obstacles, road.middle, road.right)]
+    if len(on_road) > 0 and params.ObstacleRemoval > 0:
+        zones = thin_from_end(on_road, params.ClearPointDistance)
+        discs = discs.extend(zones, params.ObstacleRemoval, 0.0, 0.0)
+    return discs
+
+
+def normalize_params(params: Params) -> tuple[Params, list[str]]:
+    """The parameters with MinCost lowered to MaxCost if above it (the dynamic layer drops discs
+    whose cost would grow outwards), and warnings about values that defeat the purpose."""
+    warnings = []
+    if params.MinCost > params.MaxCost:
+        warnings.append(
+            f"MinCost {params.MinCost:g} above MaxCost {params.MaxCost:g}: using MinCost {params.MaxCost:g}")
+        params = Params(**{**params.__dict__, "MinCost": params.MaxCost})
+    if params.MinCost >= 50:
+        warnings.append(f"MinCost {params.MinCost:g} is not below the planner's neutral cost 50")
+    return params, warnings

@@ -1,0 +1,151 @@
+"""ROS glue of markfreespace: time synchronisation, transforms, topics, dynamic_reconfigure."""
+from __future__ import annotations
+
+import threading
+
+import numpy as np
+import rospy
+import tf2_ros
+from dynamic_reconfigure.server import Server
+from sensor_msgs.msg import LaserScan, PointCloud, PointCloud2
+from std_msgs.msg import Header
+
+from carolo_msgs.msg import Road as RoadMsg
+from markfreespace import core
+from markfreespace.cfg import MarkFreeSpaceConfig
+from markfreespace.ros_io import disc_cloud, road_from_msg, transform_matrix, xyz_cloud
+
+WARN_PERIOD = 5.0
+
+
+def _param(name: str, default: float, low: float, high: float) -> float:
+    value = rospy.get_param(name, default)
+    try:
+        value = float(value)
+    except (TypeError, ValueError):
+        value = float("nan")
+    if not low <= value <= high:
+        rospy.logwarn("markfreespace: %s=%s outside [%g, %g], using %g", name, value, low, high, default)
+        return default
+    return value
+
+
+class MarkFreeSpaceNode:
+    """In: roadDetection/road, scan_filtered. Out: NavPointData, RoadPointCloud2, points.
+
+    Each scan is paired with the latest road; the newer of the two is carried back to the older
+    stamp through the fixed frame (odom), so all three outputs are in robot_frame at one time."""
+
+    def __init__(self) -> None:
+        self.robot_frame = rospy.get_param("~robot_frame", "base_footprint")
+        self.fixed_frame = rospy.get_param("~fixed_frame", "odom")
+        self.max_road_age = _param("~max_road_age", 0.5, 0.0, 10.0)
+        self.transform_timeout = _param("~transform_timeout", 0.1, 0.0, 2.0)
+        self.sample_step = _param("~sample_step", 0.05, 0.005, 1.0)
+        self.params = core.Params(sample_step=self.sample_step)
+        self.lock = threading.Lock()
+        self.road_msg: RoadMsg | None = None
+        self.tf_buffer = tf2_ros.Buffer(rospy.Duration(10.0))
+        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.nav_pub = rospy.Publisher("NavPointData", PointCloud2, queue_size=2)
+        self.slam_pub = rospy.Publisher("RoadPointCloud2", PointCloud2, queue_size=2)
+        self.points_pub = rospy.Publisher("points", PointCloud, queue_size=2)
+        self.reconfigure = Server(MarkFreeSpaceConfig, self.on_reconfigure)
+        self.road_sub = rospy.Subscriber("roadDetection/road", RoadMsg, self.on_road, queue_size=2)
+        self.scan_sub = rospy.Subscriber("scan_filtered", LaserScan, self.on_scan, queue_size=2)
+
+    def on_reconfigure(self, config, _level):
+        params = core.Params(
+            MaxCost=float(config.MaxCost), MinCost=float(config.MinCost), LeftInflation=config.LeftInflation,
+            RightRemoval=config.RightRemoval, ObstacleRemoval=config.ObstacleRemoval,
+            InflPointDistance=config.InflPointDistance, ClearPointDistance=config.ClearPointDistance,
+            sample_step=self.sample_step,
+        )
+        params, warnings = core.normalize_params(params)
+        for warning in warnings:
+            rospy.logwarn("markfreespace: %s", warning)
+        config.MinCost = int(round(params.MinCost))
+        with self.lock:
+            self.params = params
+        return config
+
+    def on_road(self, msg: RoadMsg) -> None:
+        with self.lock:
+            self.road_msg = msg
+
+    def _lookup(self, source_frame: str, source_time: rospy.Time,
+                target_time: rospy.Time) -> np.ndarray | None:
+        try:
+            transform = self.tf_buffer.lookup_transform_full(
+                self.robot_frame, target_time, source_frame, source_time, self.fixed_frame,
+                rospy.Duration(self.transform_timeout))
+        except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
+                tf2_ros.ExtrapolationException) as error:
+            rospy.logwarn_throttle(
+                WARN_PERIOD, "markfreespace: no transform %s@%.3f -> %s@%.3f via %s: %s; scan skipped",
+                source_frame, source_time.to_sec(), self.robot_frame, target_time.to_sec(), self.fixed_frame,
+                error)
+            return None
+        return transform_matrix(transform)
+
+    def _usable_road(self, road_msg: RoadMsg | None, scan_stamp: rospy.Time) -> tuple[core.Road | None, str]:
+        if road_msg is None:
+            return None, "no road received yet"
+        age = abs((scan_stamp - road_msg.header.stamp).to_sec())
+        if age > self.max_road_age:
+            return None, f"road is {age:.2f} s away from the scan (max_road_age {self.max_road_age:g} s)"
+        road, problems = core.sanitize_road(road_from_msg(road_msg))
+        if problems:
+            rospy.logwarn_throttle(WARN_PERIOD, "markfreespace: road at %.3f: %s",
+                                   road_msg.header.stamp.to_sec(), "; ".join(problems))
+        if not road.found:
+            return None, "road not found"
+        return road, ""
+
+    def on_scan(self, scan: LaserScan) -> None:
+        with self.lock:
+            road_msg = self.road_msg
+            params = self.params
+        if not np.isfinite(scan.angle_increment) or scan.angle_increment == 0.0:
+            rospy.logwarn_throttle(WARN_PERIOD, "markfreespace: scan in '%s' has angle_increment %s; skipped",
+                                   scan.header.frame_id, scan.angle_increment)
+            return
+        lidar, invalid = core.scan_points(scan.ranges, scan.angle_min, scan.angle_increment, scan.range_min,
+                                          scan.range_max)
+        if len(scan.ranges) > 0 and invalid == len(scan.ranges):
+            rospy.logwarn_throttle(
+                WARN_PERIOD, "markfreespace: scan at %.3f in '%s' has no valid beam "
+                "(%d NaN/inf or out of range); using road points only",
+                scan.header.stamp.to_sec(), scan.header.frame_id, invalid)
+        road, why_not = self._usable_road(road_msg, scan.header.stamp)
+        if road is None:
+            rospy.logwarn_throttle(
+                WARN_PERIOD, "markfreespace: %s; publishing RoadPointCloud2 with lidar points only", why_not)
+        stamp = scan.header.stamp if road is None else min(scan.header.stamp, road_msg.header.stamp)
+        to_robot = self._lookup(scan.header.frame_id, scan.header.stamp, stamp)
+        if to_robot is None:
+            return
+        lidar_xyz = core.transform_points(lidar, to_robot)
+        header = Header(stamp=stamp, frame_id=self.robot_frame)
+        if road is None:
+            self.slam_pub.publish(xyz_cloud(header, lidar_xyz))
+            return
+        road_to_robot = self._lookup(road_msg.header.frame_id, road_msg.header.stamp, stamp)
+        if road_to_robot is None:
+            return
+        markings = core.transform_points(core.marking_points(road, params.sample_step), road_to_robot)
+        slam_road = core.transform_points(core.slam_road_points(road, params.sample_step), road_to_robot)
+        # The discs are built in the road's frame at its stamp: the lane lines are defined there.
+        from_robot = np.linalg.inv(road_to_robot)
+        obstacles_in_road = core.transform_points(lidar_xyz[:, :2], from_robot)[:, :2]
+        discs = core.dynamic_discs(road, obstacles_in_road, params)
+        discs.xy = core.transform_points(discs.xy, road_to_robot)[:, :2]
+        self.nav_pub.publish(xyz_cloud(header, markings))
+        self.slam_pub.publish(xyz_cloud(header, np.vstack([lidar_xyz, slam_road])))
+        self.points_pub.publish(disc_cloud(header, discs))
+
+
+def main() -> None:
+    rospy.init_node("markfreespace")
+    MarkFreeSpaceNode()
+    rospy.spin()

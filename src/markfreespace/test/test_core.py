@@ -1,0 +1,179 @@
+"""markfreespace.core against hand-derived geometry: a straight road and a curved one."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from markfreespace import core
+
+# Straight road, right-lane centre on the x axis: right border y=-0.45, middle +0.45, left +1.35.
+WIDTH = 0.9
+
+
+def straight_road(x_min: float = 0.2, x_max: float = 2.0) -> core.Road:
+    return core.Road(
+        found=True,
+        left=core.Line((1.35,), x_min, x_max, True),
+        middle=core.Line((0.45,), x_min, x_max, True),
+        right=core.Line((-0.45,), x_min, x_max, True),
+        lane_width_left=WIDTH,
+        lane_width_right=WIDTH,
+    )
+
+
+def curved_road() -> core.Road:
+    # A left curve: each line y = c + 0.1 x^2 (offsets as on the straight road).
+    return core.Road(
+        found=True,
+        left=core.Line((1.35, 0.0, 0.1), 0.0, 2.5, True),
+        middle=core.Line((0.45, 0.0, 0.1), 0.0, 2.5, True),
+        right=core.Line((-0.45, 0.0, 0.1), 0.0, 2.5, True),
+        lane_width_left=WIDTH,
+        lane_width_right=WIDTH,
+    )
+
+
+def test_sample_line_covers_the_domain_on_the_polynomial() -> None:
+    line = core.Line((0.3, -0.2, 0.05), 0.5, 1.5, True)
+    points = core.sample_line(line, 0.1)
+    assert len(points) == 11
+    assert points[0, 0] == pytest.approx(0.5)
+    assert points[-1, 0] == pytest.approx(1.5)
+    np.testing.assert_allclose(np.diff(points[:, 0]), 0.1)
+    for x, y in points:
+        assert y == pytest.approx(0.3 - 0.2 * x + 0.05 * x * x)
+    assert len(core.sample_line(core.Line((1.0,), 0, 1, False), 0.1)) == 0
+
+
+def test_thin_from_end_keeps_the_last_point_and_spacing() -> None:
+    points = np.column_stack([np.arange(0.0, 2.01, 0.05), np.zeros(41)])
+    only_last = core.thin_from_end(points, 0.0)
+    np.testing.assert_allclose(only_last, [[2.0, 0.0]])
+    spaced = core.thin_from_end(points, 0.5)
+    np.testing.assert_allclose(spaced[:, 0], [0.0, 0.5, 1.0, 1.5, 2.0], atol=1e-9)
+    assert core.thin_from_end(np.zeros((0, 2)), 0.5).shape == (0, 2)
+
+
+def test_marking_points_are_the_two_borders_only() -> None:
+    points = core.marking_points(straight_road(), 0.05)
+    xs = np.arange(0.2, 2.0 + 1e-9, 0.05)
+    assert len(points) == 2 * len(xs)
+    np.testing.assert_allclose(points[: len(xs), 1], 1.35)
+    np.testing.assert_allclose(points[len(xs):, 1], -0.45)
+    np.testing.assert_allclose(points[: len(xs), 0], xs)
+    slam = core.slam_road_points(straight_road(), 0.05)
+    assert len(slam) == 3 * len(xs)
+    assert np.sum(np.isclose(slam[:, 1], 0.45)) == len(xs)
+
+
+def test_on_right_lane_uses_the_middle_and_right_lines() -> None:
+    road = curved_road()
+    candidates = np.array([
+        [1.0, 0.0 + 0.1],     # right-lane centre of the curve
+        [1.0, 0.9 + 0.1],     # left-lane centre
+        [1.0, -0.8 + 0.1],    # right of the right border
+        [2.0, 0.3 + 0.4],     # right lane, inner part of the curve (y_mid(2) = 0.85)
+        [2.4, -0.40 + 0.576],  # just left of the right border at x = 2.4
+        [3.0, 0.9],           # beyond the lines' domain
+    ])
+    expected = []
+    for x, y in candidates:
+        y_right = -0.45 + 0.1 * x * x
+        y_middle = 0.45 + 0.1 * x * x
+        expected.append(0.0 <= x <= 2.5 and y_right < y < y_middle)
+    assert expected == [True, False, False, True, True, False]
+    assert list(core.on_right_lane(candidates, road.middle, road.right)) == expected
+    missing_middle = core.Line((0.45,), 0, 2.5, False)
+    assert not core.on_right_lane(candidates, missing_middle, road.right).any()
+
+
+def test_dynamic_discs_point_by_point() -> None:
+    road = straight_road()
+    params = core.Params(InflPointDistance=0.5, ClearPointDistance=0.5)
+    obstacles = np.array([[1.0, 0.0], [1.02, 0.05], [1.0, 0.9], [1.0, -0.8], [3.0, 0.0], [1.6, -0.2]])
+    discs = core.dynamic_discs(road, obstacles, params)
+    left_r = WIDTH + WIDTH * 0.5
+    clear_r = WIDTH * 0.4
+    expected = []
+    for x in (0.5, 1.0, 1.5, 2.0):
+        expected.append((x, 1.35, left_r, 150.0, 20.0))
+    for x in (0.5, 1.0, 1.5, 2.0):
+        expected.append((x, -0.45, clear_r, 0.0, 0.0))
+    # On-lane obstacle points (1.0, 0), (1.02, 0.05), (1.6, -0.2), thinned from the end by 0.5 m:
+    # (1.6, -0.2) kept, (1.02, 0.05) is 0.63 m from it -> kept, (1.0, 0.0) 0.05 m from that -> dropped.
+    expected.append((1.02, 0.05, 1.2, 0.0, 0.0))
+    expected.append((1.6, -0.2, 1.2, 0.0, 0.0))
+    assert len(discs) == len(expected)
+    for k, (x, y, r, hi, lo) in enumerate(expected):
+        assert discs.xy[k] == pytest.approx((x, y), abs=1e-9), k
+        assert discs.radius[k] == pytest.approx(r), k
+        assert discs.max_cost[k] == hi and discs.min_cost[k] == lo, k
+    # Clearing discs come after every marking disc.
+    clearing = np.flatnonzero(discs.max_cost == 0)
+    assert clearing.min() > np.flatnonzero(discs.max_cost > 0).max()
+
+
+def test_default_parameters_inflate_only_the_last_left_point() -> None:
+    discs = core.dynamic_discs(straight_road(), np.zeros((0, 2)), core.Params())
+    marking = discs.max_cost > 0
+    assert marking.sum() == 1
+    assert discs.xy[marking][0] == pytest.approx((2.0, 1.35))
+    assert discs.radius[marking][0] == pytest.approx(0.9 + 0.9 * 0.5)
+
+
+def test_radii_follow_the_detected_lane_widths() -> None:
+    road = straight_road()
+    road.lane_width_left, road.lane_width_right = 0.8, 1.0
+    params = core.Params(LeftInflation=0.3, RightRemoval=0.7)
+    discs = core.dynamic_discs(road, np.zeros((0, 2)), params)
+    assert set(np.round(discs.radius, 9)) == {round(0.8 + 1.0 * 0.3, 9), round(1.0 * 0.7, 9)}
+
+
+def test_bad_roads_give_no_discs_and_name_the_problem() -> None:
+    lost = straight_road()
+    lost.found = False
+    clean, problems = core.sanitize_road(lost)
+    assert problems == ["road not found (found=false)"]
+    assert len(core.dynamic_discs(clean, np.zeros((0, 2)), core.Params())) == 0
+    assert len(core.marking_points(clean, 0.05)) == 0
+
+    nan_line = straight_road()
+    nan_line.right = core.Line((math.nan,), 0.2, 2.0, True)
+    clean, problems = core.sanitize_road(nan_line)
+    assert any("line right" in p and "NaN" in p for p in problems)
+    assert not clean.right.valid
+    assert np.all(np.isfinite(core.marking_points(clean, 0.05)))
+
+    bad_width = straight_road()
+    bad_width.lane_width_right = math.nan
+    clean, problems = core.sanitize_road(bad_width)
+    assert any("lane widths" in p for p in problems)
+    assert len(core.dynamic_discs(clean, np.zeros((0, 2)), core.Params())) == 0
+
+
+def test_scan_points_drop_invalid_beams() -> None:
+    ranges = [1.0, math.nan, math.inf, 0.01, 2.0, 5.0, -math.inf]
+    points, invalid = core.scan_points(ranges, -0.3, 0.1, 0.09, 4.0)
+    assert invalid == 5
+    expected = [[math.cos(-0.3), math.sin(-0.3)], [2 * math.cos(0.1), 2 * math.sin(0.1)]]
+    np.testing.assert_allclose(points, expected)
+
+
+def test_transform_points_applies_rotation_and_translation() -> None:
+    yaw = 0.3
+    matrix = np.eye(4)
+    matrix[:2, :2] = [[math.cos(yaw), -math.sin(yaw)], [math.sin(yaw), math.cos(yaw)]]
+    matrix[:3, 3] = (0.175, 0.0, 0.136)
+    out = core.transform_points(np.array([[1.0, 0.0], [0.0, 2.0]]), matrix)
+    np.testing.assert_allclose(out, [[0.175 + math.cos(yaw), math.sin(yaw), 0.136],
+                                     [0.175 - 2 * math.sin(yaw), 2 * math.cos(yaw), 0.136]])
+
+
+def test_normalize_params_keeps_min_cost_below_max_cost() -> None:
+    params, warnings = core.normalize_params(core.Params(MaxCost=40, MinCost=60))
+    assert params.MinCost == 40
+    assert any("above MaxCost" in w for w in warnings)
+    assert any("neutral cost 50" in w for w in core.normalize_params(core.Params(MinCost=50))[1])
+    assert core.normalize_params(core.Params())[1] == []
