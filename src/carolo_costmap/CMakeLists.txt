@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.10)
+project(carolo_costmap)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+set(CATKIN_DEPS roscpp geometry_msgs sensor_msgs nav_msgs map_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs
+    tf2_sensor_msgs)
+find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
+# Debian's pluginlib is the ament-built one (with a catkin/rospack fallback); it exports a CMake target.
+find_package(pluginlib REQUIRED)
+find_package(Boost REQUIRED COMPONENTS system)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES carolo_costmap
+  CATKIN_DEPENDS ${CATKIN_DEPS}
+  DEPENDS Boost
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
+
+# The grid, the layer framework, footprints, the ROS-free cores of the standard layers, and the
+# Costmap2DROS wrapper (what a navigator links against).
+add_library(carolo_costmap
+  src/costmap_2d.cpp
+  src/layer.cpp
+  src/costmap_layer.cpp
+  src/layered_costmap.cpp
+  src/footprint.cpp
+  src/footprint_params.cpp
+  src/obstacle_grid.cpp
+  src/inflation.cpp
+  src/observation_buffer.cpp
+  src/costmap_2d_publisher.cpp
+  src/costmap_2d_ros.cpp
+)
+target_link_libraries(carolo_costmap ${catkin_LIBRARIES} pluginlib::pluginlib)
+add_dependencies(carolo_costmap ${catkin_EXPORTED_TARGETS})
+
+# The standard layers as pluginlib plugins (costmap_plugins.xml).
+add_library(carolo_costmap_layers
+  src/obstacle_layer.cpp
+  src/inflation_layer.cpp
+)
+target_link_libraries(carolo_costmap_layers carolo_costmap ${catkin_LIBRARIES} pluginlib::pluginlib)
+
+add_executable(costmap_node src/costmap_node.cpp)
+target_link_libraries(costmap_node carolo_costmap ${catkin_LIBRARIES})
+
+# Benchmark driver (bench/bench_costmap.py); not test_* so the gtest collector skips it.
+add_executable(bench_costmap_update bench/bench_costmap_update.cpp)
+target_link_libraries(bench_costmap_update carolo_costmap carolo_costmap_layers ${catkin_LIBRARIES})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_costmap_core test/test_costmap_core.cpp)
+  target_link_libraries(test_costmap_core carolo_costmap ${catkin_LIBRARIES})
+  catkin_add_gtest(test_costmap_layers test/test_costmap_layers.cpp)
+  target_link_libraries(test_costmap_layers carolo_costmap carolo_costmap_layers ${catkin_LIBRARIES})
+  find_package(rostest REQUIRED)
+  add_rostest(test/costmap_node.test)
+  add_rostest(test/costmap_node_bad_params.test)
+endif()
+
+install(TARGETS carolo_costmap carolo_costmap_layers costmap_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES costmap_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,33 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>carolo_costmap</name>
+  <version>0.1.0</version>
+  <description>
+    A layered 2D costmap with the shape and API names of costmap_2d (which Debian does not ship):
+    Costmap2D grid, Layer/CostmapLayer/LayeredCostmap, obstacle and inflation layer plugins, a
+    Costmap2DROS-like wrapper and the standalone costmap_node.
+  </description>
+  <maintainer email="carolo@example.org">Carolo stack developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>roscpp</depend>
+  <depend>pluginlib</depend>
+  <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>map_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_geometry_msgs</depend>
+  <depend>tf2_sensor_msgs</depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+
+  <export>
+    <carolo_costmap plugin="${prefix}/costmap_plugins.xml"/>
+  </export>
+</package>

@@ -1,0 +1,341 @@
+#include <carolo_costmap/footprint.h>
+#include <carolo_costmap/obstacle_grid.h>
+#include <carolo_costmap/obstacle_layer.h>
+#include <carolo_costmap/params.h>
+
+#include <pluginlib/class_list_macros.hpp>
+#include <sensor_msgs/point_cloud_conversion.h>
+
+#include <boost/bind/bind.hpp>
+#include <sstream>
+
+PLUGINLIB_EXPORT_CLASS(carolo_costmap::ObstacleLayer, carolo_costmap::Layer)
+
+namespace carolo_costmap
+{
+namespace
+{
+const char* failureReasonText(tf2_ros::FilterFailureReason reason)
+{
+  switch (reason)
+  {
+    case tf2_ros::filter_failure_reasons::OutTheBack:
+      return "its stamp is older than the transforms in the tf buffer";
+    case tf2_ros::filter_failure_reasons::EmptyFrameID:
+      return "its frame_id is empty";
+    default:
+      return "no transform arrived in time (queue full)";
+  }
+}
+
+std::vector<std::string> splitSources(const std::string& sources)
+{
+  std::istringstream ss(sources);
+  std::vector<std::string> names;
+  std::string name;
+  while (ss >> name)
+    names.push_back(name);
+  return names;
+}
+}  // namespace
+
+ObstacleLayer::~ObstacleLayer()
+{
+  // Filters reference the subscribers; drop them first.
+  observation_notifiers_.clear();
+  observation_subscribers_.clear();
+}
+
+void ObstacleLayer::warnDropped(const std::string& topic, const std::string& what) const
+{
+  ROS_WARN_THROTTLE(5.0, "%s: message on '%s' dropped: %s", name_.c_str(), topic.c_str(), what.c_str());
+}
+
+void ObstacleLayer::onInitialize()
+{
+  ros::NodeHandle nh("~/" + name_);
+  ros::NodeHandle g_nh;
+  rolling_window_ = layered_costmap_->isRolling();
+  global_frame_ = layered_costmap_->getGlobalFrameID();
+
+  enabled_ = readParam(nh, "enabled", true);
+  footprint_clearing_enabled_ = readParam(nh, "footprint_clearing_enabled", true);
+  max_obstacle_height_ = readParamInRange(nh, "max_obstacle_height", 2.0, -1e9);
+  combination_method_ = readParamInRange(nh, "combination_method", 1, 0, 1);
+  const bool track_unknown_space = readParam(nh, "track_unknown_space", layered_costmap_->isTrackingUnknown());
+  default_value_ = track_unknown_space ? NO_INFORMATION : FREE_SPACE;
+  const double transform_tolerance = readParamInRange(nh, "transform_tolerance", 0.2, 0.0);
+  const std::string sources = readParam<std::string>(nh, "observation_sources", "");
+
+  CostmapLayer::matchSize();
+  current_ = true;
+
+  for (const std::string& source : splitSources(sources))
+  {
+    ros::NodeHandle source_node(nh, source);
+    const std::string topic = readParam<std::string>(source_node, "topic", source);
+    const std::string sensor_frame = readParam<std::string>(source_node, "sensor_frame", "");
+    const double observation_keep_time = readParamInRange(source_node, "observation_persistence", 0.0, 0.0);
+    const double expected_update_rate = readParamInRange(source_node, "expected_update_rate", 0.0, 0.0);
+    const std::string data_type = readParam<std::string>(source_node, "data_type", "PointCloud");
+    const double min_obstacle_height = readParam(source_node, "min_obstacle_height", 0.0);
+    const double max_obstacle_height = readParam(source_node, "max_obstacle_height", 2.0);
+    const bool inf_is_valid = readParam(source_node, "inf_is_valid", false);
+    const bool clearing = readParam(source_node, "clearing", false);
+    const bool marking = readParam(source_node, "marking", true);
+    const double obstacle_range = readParamInRange(source_node, "obstacle_range", 2.5, 0.0);
+    const double raytrace_range = readParamInRange(source_node, "raytrace_range", 3.0, 0.0);
+
+    if (!(min_obstacle_height <= max_obstacle_height))
+      throw ParameterError("parameters '" + source_node.resolveName("min_obstacle_height") + "' must not exceed '" +
+                           source_node.resolveName("max_obstacle_height") + "'");
+    if (data_type != "LaserScan" && data_type != "PointCloud2" && data_type != "PointCloud")
+      throw ParameterError("parameter '" + source_node.resolveName("data_type") + "' = '" + data_type +
+                           "' is not one of LaserScan, PointCloud2, PointCloud");
+    if (inf_is_valid && data_type != "LaserScan")
+      ROS_WARN("%s: inf_is_valid only applies to LaserScan sources; ignored for '%s'", name_.c_str(), source.c_str());
+
+    auto buffer = std::make_shared<ObservationBuffer>(topic, observation_keep_time, expected_update_rate,
+                                                      min_obstacle_height, max_obstacle_height, obstacle_range,
+                                                      raytrace_range, *tf_, global_frame_, sensor_frame,
+                                                      transform_tolerance);
+    observation_buffers_.push_back(buffer);
+    if (marking)
+      marking_buffers_.push_back(buffer);
+    if (clearing)
+      clearing_buffers_.push_back(buffer);
+
+    ROS_DEBUG("%s: source %s on %s (%s), marking %d clearing %d", name_.c_str(), source.c_str(), topic.c_str(),
+              data_type.c_str(), marking, clearing);
+
+    const uint32_t queue_size = 50;
+    auto on_failure = [this, topic](const std::string& reason) { warnDropped(topic, reason); };
+    if (data_type == "LaserScan")
+    {
+      auto sub = std::make_shared<message_filters::Subscriber<sensor_msgs::LaserScan> >(g_nh, topic, 50);
+      auto filter = std::make_shared<tf2_ros::MessageFilter<sensor_msgs::LaserScan> >(*sub, *tf_, global_frame_,
+                                                                                       queue_size, g_nh);
+      const bool valid_inf = inf_is_valid;
+      filter->registerCallback(boost::function<void(const sensor_msgs::LaserScanConstPtr&)>(
+          [this, buffer, valid_inf](const sensor_msgs::LaserScanConstPtr& m) {
+            if (valid_inf)
+              laserScanValidInfCallback(m, buffer);
+            else
+              laserScanCallback(m, buffer);
+          }));
+      filter->registerFailureCallback(
+          [on_failure](const sensor_msgs::LaserScanConstPtr&, tf2_ros::FilterFailureReason r) {
+            on_failure(failureReasonText(r));
+          });
+      observation_subscribers_.push_back(sub);
+      observation_notifiers_.push_back(filter);
+      resubscribers_.push_back([sub]() { sub->subscribe(); });
+    }
+    else if (data_type == "PointCloud2")
+    {
+      auto sub = std::make_shared<message_filters::Subscriber<sensor_msgs::PointCloud2> >(g_nh, topic, 50);
+      auto filter = std::make_shared<tf2_ros::MessageFilter<sensor_msgs::PointCloud2> >(*sub, *tf_, global_frame_,
+                                                                                         queue_size, g_nh);
+      filter->registerCallback(boost::function<void(const sensor_msgs::PointCloud2ConstPtr&)>(
+          [this, buffer](const sensor_msgs::PointCloud2ConstPtr& m) { pointCloud2Callback(m, buffer); }));
+      filter->registerFailureCallback(
+          [on_failure](const sensor_msgs::PointCloud2ConstPtr&, tf2_ros::FilterFailureReason r) {
+            on_failure(failureReasonText(r));
+          });
+      observation_subscribers_.push_back(sub);
+      observation_notifiers_.push_back(filter);
+      resubscribers_.push_back([sub]() { sub->subscribe(); });
+    }
+    else
+    {
+      auto sub = std::make_shared<message_filters::Subscriber<sensor_msgs::PointCloud> >(g_nh, topic, 50);
+      auto filter = std::make_shared<tf2_ros::MessageFilter<sensor_msgs::PointCloud> >(*sub, *tf_, global_frame_,
+                                                                                        queue_size, g_nh);
+      filter->registerCallback(boost::function<void(const sensor_msgs::PointCloudConstPtr&)>(
+          [this, buffer](const sensor_msgs::PointCloudConstPtr& m) { pointCloudCallback(m, buffer); }));
+      filter->registerFailureCallback(
+          [on_failure](const sensor_msgs::PointCloudConstPtr&, tf2_ros::FilterFailureReason r) {
+            on_failure(failureReasonText(r));
+          });
+      observation_subscribers_.push_back(sub);
+      observation_notifiers_.push_back(filter);
+      resubscribers_.push_back([sub]() { sub->subscribe(); });
+    }
+    if (!sensor_frame.empty())
+      observation_notifiers_.back()->setTargetFrames({ global_frame_, sensor_frame });
+  }
+}
+
+void ObstacleLayer::laserScanCallback(const sensor_msgs::LaserScanConstPtr& message,
+                                      const std::shared_ptr<ObservationBuffer>& buffer)
+{
+  try
+  {
+    const std::string dropped = buffer->bufferScan(*message, false);
+    if (!dropped.empty())
+      ROS_WARN_THROTTLE(5.0, "%s: scan on '%s': %s", name_.c_str(), buffer->topicName().c_str(), dropped.c_str());
+  }
+  catch (const ObservationError& e)
+  {
+    warnDropped(buffer->topicName(), e.what());
+  }
+}
+
+void ObstacleLayer::laserScanValidInfCallback(const sensor_msgs::LaserScanConstPtr& message,
+                                              const std::shared_ptr<ObservationBuffer>& buffer)
+{
+  try
+  {
+    const std::string dropped = buffer->bufferScan(*message, true);
+    if (!dropped.empty())
+      ROS_WARN_THROTTLE(5.0, "%s: scan on '%s': %s", name_.c_str(), buffer->topicName().c_str(), dropped.c_str());
+  }
+  catch (const ObservationError& e)
+  {
+    warnDropped(buffer->topicName(), e.what());
+  }
+}
+
+void ObstacleLayer::pointCloud2Callback(const sensor_msgs::PointCloud2ConstPtr& message,
+                                        const std::shared_ptr<ObservationBuffer>& buffer)
+{
+  try
+  {
+    const std::string dropped = buffer->bufferCloud(*message);
+    if (!dropped.empty())
+      ROS_WARN_THROTTLE(5.0, "%s: cloud on '%s': %s", name_.c_str(), buffer->topicName().c_str(), dropped.c_str());
+  }
+  catch (const ObservationError& e)
+  {
+    warnDropped(buffer->topicName(), e.what());
+  }
+}
+
+void ObstacleLayer::pointCloudCallback(const sensor_msgs::PointCloudConstPtr& message,
+                                       const std::shared_ptr<ObservationBuffer>& buffer)
+{
+  sensor_msgs::PointCloud2 cloud2;
+  if (!sensor_msgs::convertPointCloudToPointCloud2(*message, cloud2))
+  {
+    warnDropped(buffer->topicName(), "cannot convert the PointCloud to a PointCloud2");
+    return;
+  }
+  pointCloud2Callback(boost::make_shared<const sensor_msgs::PointCloud2>(cloud2), buffer);
+}
+
+bool ObstacleLayer::getMarkingObservations(std::vector<Observation>& marking_observations) const
+{
+  bool current = true;
+  for (const auto& buffer : marking_buffers_)
+  {
+    buffer->getObservations(marking_observations);
+    current = buffer->isCurrent() && current;
+  }
+  marking_observations.insert(marking_observations.end(), static_marking_observations_.begin(),
+                              static_marking_observations_.end());
+  return current;
+}
+
+bool ObstacleLayer::getClearingObservations(std::vector<Observation>& clearing_observations) const
+{
+  bool current = true;
+  for (const auto& buffer : clearing_buffers_)
+  {
+    buffer->getObservations(clearing_observations);
+    current = buffer->isCurrent() && current;
+  }
+  clearing_observations.insert(clearing_observations.end(), static_clearing_observations_.begin(),
+                               static_clearing_observations_.end());
+  return current;
+}
+
+void ObstacleLayer::updateBounds(double robot_x, double robot_y, double robot_yaw, double* min_x, double* min_y,
+                                 double* max_x, double* max_y)
+{
+  if (rolling_window_)
+    updateOrigin(robot_x - getSizeInMetersX() / 2, robot_y - getSizeInMetersY() / 2);
+  if (!enabled_)
+    return;
+  useExtraBounds(min_x, min_y, max_x, max_y);
+
+  std::vector<Observation> marking_observations, clearing_observations;
+  bool current = getMarkingObservations(marking_observations);
+  current = getClearingObservations(clearing_observations) && current;
+  current_ = current;
+
+  const WorldBounds bounds{ min_x, min_y, max_x, max_y };
+  // Clear first, then mark, so that one sensor's rays never erase another's (or its own) hits.
+  for (const auto& obs : clearing_observations)
+  {
+    if (!raytraceFreespace(*this, obs, bounds))
+      ROS_WARN_THROTTLE(5.0, "%s: sensor origin (%.2f, %.2f) is outside the costmap; not clearing", name_.c_str(),
+                        obs.origin.x, obs.origin.y);
+  }
+  for (const auto& obs : marking_observations)
+    markObservation(*this, obs, max_obstacle_height_, bounds);
+
+  updateFootprint(robot_x, robot_y, robot_yaw, min_x, min_y, max_x, max_y);
+}
+
+void ObstacleLayer::updateFootprint(double robot_x, double robot_y, double robot_yaw, double* min_x, double* min_y,
+                                    double* max_x, double* max_y)
+{
+  if (!footprint_clearing_enabled_)
+    return;
+  transformFootprint(robot_x, robot_y, robot_yaw, getFootprint(), transformed_footprint_);
+  for (const auto& p : transformed_footprint_)
+    touch(p.x, p.y, min_x, min_y, max_x, max_y);
+}
+
+void ObstacleLayer::updateCosts(Costmap2D& master_grid, int min_i, int min_j, int max_i, int max_j)
+{
+  if (!enabled_)
+    return;
+  if (footprint_clearing_enabled_ && !transformed_footprint_.empty())
+    setConvexPolygonCost(transformed_footprint_, FREE_SPACE);
+  if (combination_method_ == 0)
+    updateWithOverwrite(master_grid, min_i, min_j, max_i, max_j);
+  else
+    updateWithMax(master_grid, min_i, min_j, max_i, max_j);
+}
+
+void ObstacleLayer::addStaticObservation(const Observation& obs, bool marking, bool clearing)
+{
+  if (marking)
+    static_marking_observations_.push_back(obs);
+  if (clearing)
+    static_clearing_observations_.push_back(obs);
+}
+
+void ObstacleLayer::clearStaticObservations(bool marking, bool clearing)
+{
+  if (marking)
+    static_marking_observations_.clear();
+  if (clearing)
+    static_clearing_observations_.clear();
+}
+
+void ObstacleLayer::activate()
+{
+  for (auto& resubscribe : resubscribers_)
+    resubscribe();
+  for (auto& buffer : observation_buffers_)
+    buffer->resetLastUpdated();
+}
+
+void ObstacleLayer::deactivate()
+{
+  for (auto& sub : observation_subscribers_)
+    sub->unsubscribe();
+}
+
+void ObstacleLayer::reset()
+{
+  // No unsubscribe/resubscribe as costmap_2d does: the caller holds the costmap mutex, and
+  // unsubscribing waits for running callbacks. The buffered observations are applied again next cycle.
+  resetMaps();
+  for (auto& buffer : observation_buffers_)
+    buffer->resetLastUpdated();
+  current_ = true;
+}
+}  // namespace carolo_costmap

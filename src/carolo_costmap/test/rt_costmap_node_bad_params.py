@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""costmap_node stops (exit code 1) on invalid parameters with a fatal message naming the parameter.
+
+The test node sets each node's parameters, runs costmap_node under that name and reads its output.
+"""
+import subprocess
+import unittest
+
+import rospy
+import rostest
+
+TIMEOUT = 30.0
+SCAN_LAYER = [{"name": "obstacle_layer", "type": "carolo_costmap::ObstacleLayer"}]
+CASES = {
+    "bad_range": (
+        {"plugins": SCAN_LAYER,
+         "obstacle_layer": {"observation_sources": "scan",
+                            "scan": {"data_type": "LaserScan", "obstacle_range": -1.0}}},
+        "parameter '/bad_range/costmap/obstacle_layer/scan/obstacle_range' = -1 is outside",
+    ),
+    "bad_data_type": (
+        {"plugins": SCAN_LAYER,
+         "obstacle_layer": {"observation_sources": "scan", "scan": {"data_type": "Laser"}}},
+        "parameter '/bad_data_type/costmap/obstacle_layer/scan/data_type' = 'Laser' is not one of",
+    ),
+    "bad_footprint": (
+        {"footprint": "[[0.1, 0.1], [0.1, -0.1]]"},
+        "parameter '/bad_footprint/costmap/footprint': a footprint needs at least 3 points, got 2",
+    ),
+    "bad_footprint_point": (
+        {"footprint": [[0.1, 0.1], [0.1, "x"], [-0.1, 0.0]]},
+        "parameter '/bad_footprint_point/costmap/footprint': point 1: y is not a number",
+    ),
+    "bad_resolution": (
+        {"resolution": 0.0},
+        "parameter '/bad_resolution/costmap/resolution' = 0 is outside",
+    ),
+    "bad_type": (
+        {"rolling_window": "yes"},
+        "parameter '/bad_type/costmap/rolling_window' has the wrong type",
+    ),
+    "bad_plugins": (
+        {"plugins": [{"name": "mystery"}]},
+        "parameter '/bad_plugins/costmap/plugins': entry 0 needs a string 'type'",
+    ),
+    "unknown_plugin": (
+        {"plugins": [{"name": "mystery", "type": "carolo_costmap::NoSuchLayer"}]},
+        "carolo_costmap::NoSuchLayer",
+    ),
+}
+
+
+class TestBadParams(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls) -> None:
+        rospy.init_node("rt_costmap_node_bad_params")
+
+    def test_each_bad_parameter_is_named(self) -> None:
+        for name, (params, needle) in CASES.items():
+            with self.subTest(node=name):
+                rospy.set_param(f"/{name}/costmap", params)
+                proc = subprocess.run(["rosrun", "carolo_costmap", "costmap_node", f"__name:={name}"],
+                                      capture_output=True, text=True, timeout=TIMEOUT)
+                output = proc.stdout + proc.stderr
+                self.assertEqual(proc.returncode, 1, output)
+                self.assertIn("cannot start", output)
+                self.assertIn(needle, output)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("carolo_costmap", "rt_costmap_node_bad_params", TestBadParams)

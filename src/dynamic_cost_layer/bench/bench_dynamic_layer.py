@@ -1,0 +1,58 @@
+#!/usr/bin/env python3
+"""Runs the C++ benchmark bench_dynamic_layer: 100 discs of 1 m radius into a 9 x 9 m grid.
+
+Goal <= 1.0 ms.
+"""
+from __future__ import annotations
+
+import json
+import os
+import platform
+import subprocess
+from pathlib import Path
+
+from catkin.find_in_workspaces import find_in_workspaces
+
+GOAL_MS = 1.0
+
+
+def cpu_model() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor()
+
+
+def workspace_root() -> Path:
+    return Path(os.environ.get("CAROLO_WS", Path(__file__).resolve().parents[3]))
+
+
+def main() -> None:
+    found = find_in_workspaces(["libexec"], project="dynamic_cost_layer", path="bench_dynamic_layer",
+                               first_match_only=True)
+    if not found:
+        raise SystemExit("bench_dynamic_layer not built: build dynamic_cost_layer first")
+    figures = json.loads(subprocess.run([found[0]], capture_output=True, text=True, check=True).stdout)
+    result = {
+        "benchmark": "dynamic_layer",
+        "what": (
+            "100 discs of 1 m radius (0.05 m cells) into a 9 x 9 m grid, checks included"
+        ),
+        "goal_ms": GOAL_MS,
+        "meets_goal": figures["median_ms"] <= GOAL_MS,  # the median resists load from other processes
+        **figures,
+        "machine": {"nproc": os.cpu_count(), "cpu": cpu_model()},
+    }
+    print(f"{'benchmark':<16}{'mean ms':>10}{'median ms':>12}{'p95 ms':>10}{'goal ms':>10}")
+    print(f"{'dynamic_layer':<16}{figures['mean_ms']:>10.4f}{figures['median_ms']:>12.4f}{figures['p95_ms']:>10.4f}"
+          f"{GOAL_MS:>10.2f}")
+    out = workspace_root() / "bench-results" / "dynamic_layer.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(result, indent=2) + "\n")
+
+
+if __name__ == "__main__":
+    main()

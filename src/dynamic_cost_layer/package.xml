@@ -1,0 +1,25 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>dynamic_cost_layer</name>
+  <version>0.1.0</version>
+  <description>Costmap layer plugin that paints per-point cost discs (radius, max and min cost from the
+    cloud's channels) into the costmap: inflation of the left road border, cleared right lane and
+    cost-free zones around obstacles on the road.</description>
+  <maintainer email="carolo@example.org">Carolo stack developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>carolo_costmap</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_geometry_msgs</depend>
+  <depend>pluginlib</depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
+  <export>
+    <carolo_costmap plugin="${prefix}/plugins.xml"/>
+  </export>
+</package>
