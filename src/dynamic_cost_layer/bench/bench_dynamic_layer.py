@@ -7,27 +7,12 @@ from __future__ import annotations
 
 import json
 import os
-import platform
 import subprocess
-from pathlib import Path
 
+from carolo_bringup.bench_util import cpu_model, workspace_root
 from catkin.find_in_workspaces import find_in_workspaces
 
 GOAL_MS = 1.0
-
-
-def cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor()
-
-
-def workspace_root() -> Path:
-    return Path(os.environ.get("CAROLO_WS", Path(__file__).resolve().parents[3]))
 
 
 def main() -> None:

@@ -32,3 +32,20 @@ def write_result(name: str, result: dict, table: list[tuple[str, str]]) -> Path:
         print(f"  {k:<{width}}  {v}")
     print(f"  -> {path}")
     return path
+
+
+def cpu_model() -> str:
+    return machine()["cpu"]
+
+
+def workspace_root() -> Path:
+    return RESULTS.parent
+
+
+def find_bench_binary(project: str, name: str) -> str:
+    """A C++ benchmark binary installed to the package's libexec in the devel space."""
+    from catkin.find_in_workspaces import find_in_workspaces
+    found = find_in_workspaces(["libexec"], project=project, path=name, first_match_only=True)
+    if not found:
+        raise SystemExit(f"{name} not built: build {project} first (make build)")
+    return found[0]
