@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.10)
+project(carolo_global_planner)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+find_package(catkin REQUIRED COMPONENTS carolo_nav_core carolo_costmap roscpp geometry_msgs nav_msgs
+  tf2 tf2_geometry_msgs)
+find_package(pluginlib REQUIRED)
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES carolo_global_planner_core carolo_global_planner
+  CATKIN_DEPENDS carolo_nav_core carolo_costmap roscpp geometry_msgs nav_msgs tf2 tf2_geometry_msgs)
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+# The ROS-free core: A*/Dijkstra on a CostGridView.
+add_library(carolo_global_planner_core src/grid_planner.cpp)
+target_compile_options(carolo_global_planner_core PRIVATE -Wall -Wextra)
+
+# The plugin: adapts carolo_costmap::Costmap2DROS to the core.
+add_library(carolo_global_planner src/global_planner_ros.cpp)
+target_link_libraries(carolo_global_planner carolo_global_planner_core ${catkin_LIBRARIES} pluginlib::pluginlib)
+add_dependencies(carolo_global_planner ${catkin_EXPORTED_TARGETS})
+
+add_executable(plan_grid_cli src/plan_grid_cli.cpp)
+target_link_libraries(plan_grid_cli carolo_global_planner_core)
+
+install(TARGETS carolo_global_planner_core carolo_global_planner
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS plan_grid_cli RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES bgp_plugin.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_grid_planner test/test_grid_planner.cpp)
+  target_link_libraries(test_grid_planner carolo_global_planner_core gtest_main)
+endif()

@@ -1,0 +1,137 @@
+#include "carolo_global_planner/global_planner_ros.h"
+
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+
+#include <carolo_costmap/costmap_2d.h>
+#include <carolo_costmap/costmap_2d_ros.h>
+#include <nav_msgs/Path.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <tf2/utils.h>
+
+namespace carolo_global_planner {
+
+namespace {
+double yawOf(const geometry_msgs::Pose& pose) {
+  const auto& q = pose.orientation;
+  if (q.x == 0 && q.y == 0 && q.z == 0 && q.w == 0) return 0.0;  // an unset quaternion
+  return tf2::getYaw(q);
+}
+}  // namespace
+
+PlannerParams readPlannerParams(const ros::NodeHandle& nh) {
+  PlannerParams p;
+  nh.param("use_dijkstra", p.use_dijkstra, p.use_dijkstra);
+  nh.param("use_quadratic", p.use_quadratic, p.use_quadratic);
+  nh.param("use_grid_path", p.use_grid_path, p.use_grid_path);
+  nh.param("neutral_cost", p.neutral_cost, p.neutral_cost);
+  nh.param("cost_factor", p.cost_factor, p.cost_factor);
+  nh.param("lethal_cost", p.lethal_cost, p.lethal_cost);
+  nh.param("allow_unknown", p.allow_unknown, p.allow_unknown);
+  nh.param("default_tolerance", p.default_tolerance, p.default_tolerance);
+  nh.param("orientation_mode", p.orientation_mode, p.orientation_mode);
+  nh.param("orientation_window_size", p.orientation_window_size, p.orientation_window_size);
+  nh.param("outline_map", p.outline_map, p.outline_map);
+  const std::string problem = p.validate();
+  if (!problem.empty()) throw std::invalid_argument(nh.getNamespace() + ": " + problem);
+  return p;
+}
+
+void GlobalPlanner::initialize(std::string name, carolo_costmap::Costmap2DROS* costmap_ros) {
+  name_ = name;
+  costmap_ros_ = costmap_ros;
+  ros::NodeHandle nh("~/" + name);
+  PlannerParams params;
+  try {
+    params = readPlannerParams(nh);
+  } catch (const std::invalid_argument& e) {
+    ROS_ERROR("%s; using the defaults instead", e.what());
+    params = PlannerParams();
+  }
+  if (params.outline_map)
+    ROS_WARN("%s: outline_map is true: on a rolling-window costmap the lethal outline blocks the border cells",
+             nh.getNamespace().c_str());
+  planner_ = std::make_unique<GridPlanner>(params);
+  plan_pub_ = nh.advertise<nav_msgs::Path>("plan", 1, true);
+  ROS_INFO("%s: %s, neutral_cost %.1f, cost_factor %.2f, lethal_cost %d, allow_unknown %d, default_tolerance %.2f",
+           nh.getNamespace().c_str(), params.use_dijkstra ? "Dijkstra" : "A*", params.neutral_cost,
+           params.cost_factor, params.lethal_cost, params.allow_unknown, params.default_tolerance);
+}
+
+bool GlobalPlanner::makePlan(const geometry_msgs::PoseStamped& start, const geometry_msgs::PoseStamped& goal,
+                             std::vector<geometry_msgs::PoseStamped>& plan) {
+  double cost;
+  return makePlan(start, goal, plan, cost);
+}
+
+bool GlobalPlanner::makePlan(const geometry_msgs::PoseStamped& start, const geometry_msgs::PoseStamped& goal,
+                             std::vector<geometry_msgs::PoseStamped>& plan, double& cost) {
+  plan.clear();
+  cost = 0.0;
+  if (!planner_ || !costmap_ros_) {
+    ROS_ERROR("GlobalPlanner: makePlan called before initialize");
+    return false;
+  }
+  const std::string frame = costmap_ros_->getGlobalFrameID();
+  if (goal.header.frame_id != frame || start.header.frame_id != frame) {
+    ROS_ERROR_THROTTLE(1.0, "%s: start (%s) and goal (%s) must be in the costmap frame %s", name_.c_str(),
+                       start.header.frame_id.c_str(), goal.header.frame_id.c_str(), frame.c_str());
+    return false;
+  }
+  const Pose2D s{start.pose.position.x, start.pose.position.y, yawOf(start.pose)};
+  const Pose2D g{goal.pose.position.x, goal.pose.position.y, yawOf(goal.pose)};
+  if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(g.x) || !std::isfinite(g.y)) {
+    ROS_ERROR_THROTTLE(1.0, "%s: start or goal position is not finite", name_.c_str());
+    return false;
+  }
+  carolo_nav_core::CostGridView view;
+  {
+    // Plan on a snapshot so the costmap's update thread is held up only for the copy.
+    carolo_costmap::Costmap2D* costmap = costmap_ros_->getCostmap();
+    std::lock_guard<carolo_costmap::Costmap2D::mutex_t> lock(*costmap->getMutex());
+    view.width = static_cast<int>(costmap->getSizeInCellsX());
+    view.height = static_cast<int>(costmap->getSizeInCellsY());
+    view.resolution = costmap->getResolution();
+    view.origin_x = costmap->getOriginX();
+    view.origin_y = costmap->getOriginY();
+    const unsigned char* cells = costmap->getCharMap();
+    snapshot_.assign(cells, cells + static_cast<size_t>(view.width) * view.height);
+  }
+  view.costs = snapshot_.data();
+  const PlanResult result = planner_->plan(view, s, g);
+  if (!result.ok()) {
+    ROS_WARN_THROTTLE(1.0, "%s: no plan from (%.2f, %.2f) to (%.2f, %.2f): %s", name_.c_str(), s.x, s.y, g.x, g.y,
+                      toString(result.status));
+    nav_msgs::Path empty;
+    empty.header.frame_id = frame;
+    empty.header.stamp = ros::Time::now();
+    plan_pub_.publish(empty);
+    return false;
+  }
+  if (result.status == PlanStatus::kOkWithinTolerance)
+    ROS_DEBUG("%s: goal blocked or unreachable, planned to the closest reachable cell", name_.c_str());
+  const ros::Time stamp = ros::Time::now();
+  plan.reserve(result.poses.size());
+  for (const Pose2D& p : result.poses) {
+    geometry_msgs::PoseStamped ps;
+    ps.header.frame_id = frame;
+    ps.header.stamp = stamp;
+    ps.pose.position.x = p.x;
+    ps.pose.position.y = p.y;
+    ps.pose.orientation.z = std::sin(0.5 * p.yaw);
+    ps.pose.orientation.w = std::cos(0.5 * p.yaw);
+    plan.push_back(ps);
+  }
+  cost = result.cost;
+  nav_msgs::Path path;
+  path.header.frame_id = frame;
+  path.header.stamp = stamp;
+  path.poses = plan;
+  plan_pub_.publish(path);
+  return true;
+}
+
+}  // namespace carolo_global_planner
+
+PLUGINLIB_EXPORT_CLASS(carolo_global_planner::GlobalPlanner, carolo_nav_core::BaseGlobalPlanner)

@@ -1,0 +1,274 @@
+#include "carolo_global_planner/grid_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <utility>
+
+namespace carolo_global_planner {
+
+using carolo_nav_core::CostGridView;
+using carolo_nav_core::kNoInformation;
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kSqrt2 = 1.41421356237309504880;
+
+double normalizeAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+}  // namespace
+
+std::string PlannerParams::validate() const {
+  std::ostringstream err;
+  if (!(neutral_cost > 0.0)) err << "neutral_cost must be > 0 (got " << neutral_cost << ")";
+  else if (!(cost_factor >= 0.0)) err << "cost_factor must be >= 0 (got " << cost_factor << ")";
+  else if (lethal_cost < 1 || lethal_cost > 255) err << "lethal_cost must be in [1, 255] (got " << lethal_cost << ")";
+  else if (!(default_tolerance >= 0.0)) err << "default_tolerance must be >= 0 (got " << default_tolerance << ")";
+  else if (orientation_mode < 0 || orientation_mode > 6)
+    err << "orientation_mode must be in [0, 6] (got " << orientation_mode << ")";
+  else if (orientation_window_size < 1)
+    err << "orientation_window_size must be >= 1 (got " << orientation_window_size << ")";
+  return err.str();
+}
+
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kOk: return "ok";
+    case PlanStatus::kOkWithinTolerance: return "ok (closest reachable cell within default_tolerance)";
+    case PlanStatus::kStartOutsideMap: return "start outside the costmap";
+    case PlanStatus::kGoalOutsideTolerance: return "no reachable cell within default_tolerance of the goal";
+    case PlanStatus::kInvalidGrid: return "invalid cost grid";
+  }
+  return "unknown";
+}
+
+GridPlanner::GridPlanner(const PlannerParams& params) : params_(params) {}
+
+double GridPlanner::stepCost(uint8_t cost) const {
+  if (cost == kNoInformation) {
+    if (!params_.allow_unknown) return -1.0;
+    return params_.neutral_cost + params_.cost_factor * (params_.lethal_cost - 1);
+  }
+  if (cost >= params_.lethal_cost) return -1.0;
+  return params_.neutral_cost + params_.cost_factor * cost;
+}
+
+bool GridPlanner::traversable(const CostGridView& grid, int cell, int start_cell) const {
+  if (cell == start_cell) return true;
+  if (params_.outline_map) {
+    const int mx = cell % grid.width, my = cell / grid.width;
+    if (mx == 0 || my == 0 || mx == grid.width - 1 || my == grid.height - 1) return false;
+  }
+  return stepCost(grid.costs[cell]) >= 0.0;
+}
+
+double GridPlanner::edgeWeight(const CostGridView& grid, int a, int b) const {
+  // The start cell counts as free whatever the costmap says: the robot is there.
+  const double sa = a == start_cell_ ? params_.neutral_cost : stepCost(grid.costs[a]);
+  const double sb = b == start_cell_ ? params_.neutral_cost : stepCost(grid.costs[b]);
+  if (sa < 0.0 || sb < 0.0) return -1.0;
+  const int dx = std::abs(a % grid.width - b % grid.width);
+  const int dy = std::abs(a / grid.width - b / grid.width);
+  const double length = (dx + dy == 2) ? kSqrt2 : 1.0;
+  return 0.5 * (sa + sb) * length;
+}
+
+bool GridPlanner::search(const CostGridView& grid, int start_cell, int goal_cell, int& expanded) {
+  const int n = grid.width * grid.height;
+  g_.assign(n, kInf);
+  parent_.assign(n, -1);
+  closed_.assign(n, 0);
+  const bool use_heuristic = !params_.use_dijkstra && goal_cell >= 0;
+  const int gx = goal_cell >= 0 ? goal_cell % grid.width : 0;
+  const int gy = goal_cell >= 0 ? goal_cell / grid.width : 0;
+  // Octile (8 neighbours) or Manhattan (4) distance times the cheapest step: admissible and consistent.
+  auto heuristic = [&](int cell) {
+    if (!use_heuristic) return 0.0;
+    const int dx = std::abs(cell % grid.width - gx), dy = std::abs(cell / grid.width - gy);
+    const double d = params_.use_quadratic ? (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy))
+                                           : static_cast<double>(dx + dy);
+    return d * params_.neutral_cost;
+  };
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  g_[start_cell] = 0.0;
+  open.emplace(heuristic(start_cell), start_cell);
+  static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  const int neighbours = params_.use_quadratic ? 8 : 4;
+  expanded = 0;
+  while (!open.empty()) {
+    const int cell = open.top().second;
+    open.pop();
+    if (closed_[cell]) continue;
+    closed_[cell] = 1;
+    ++expanded;
+    if (cell == goal_cell) return true;
+    const int cx = cell % grid.width, cy = cell / grid.width;
+    for (int k = 0; k < neighbours; ++k) {
+      const int nx = cx + kDx[k], ny = cy + kDy[k];
+      if (!grid.inBounds(nx, ny)) continue;
+      const int next = grid.index(nx, ny);
+      if (closed_[next] || !traversable(grid, next, start_cell)) continue;
+      const double w = edgeWeight(grid, cell, next);
+      if (w < 0.0) continue;
+      const double g = g_[cell] + w;
+      if (g < g_[next]) {
+        g_[next] = g;
+        parent_[next] = cell;
+        open.emplace(g + heuristic(next), next);
+      }
+    }
+  }
+  return false;
+}
+
+std::vector<int> GridPlanner::extract(int start_cell, int goal_cell) const {
+  std::vector<int> cells;
+  for (int c = goal_cell; c >= 0; c = parent_[c]) {
+    cells.push_back(c);
+    if (c == start_cell) break;
+  }
+  std::reverse(cells.begin(), cells.end());
+  return cells;
+}
+
+PlanResult GridPlanner::plan(const CostGridView& grid, const Pose2D& start, const Pose2D& goal) {
+  PlanResult result;
+  if (!grid.valid()) return result;
+  int sx, sy;
+  if (!grid.worldToMap(start.x, start.y, sx, sy)) {
+    result.status = PlanStatus::kStartOutsideMap;
+    return result;
+  }
+  const int start_cell = grid.index(sx, sy);
+  start_cell_ = start_cell;
+  int gx, gy;
+  const bool goal_in_map = grid.worldToMap(goal.x, goal.y, gx, gy);
+  const int goal_cell = goal_in_map ? grid.index(gx, gy) : -1;
+  const double tol = params_.default_tolerance;
+  auto distToGoal = [&](int cell) {
+    double wx, wy;
+    grid.mapToWorld(cell % grid.width, cell / grid.width, wx, wy);
+    return std::hypot(wx - goal.x, wy - goal.y);
+  };
+
+  int target = -1;
+  bool exact = false;
+  int expanded = 0;
+  if (goal_cell >= 0 && traversable(grid, goal_cell, start_cell)) {
+    exact = search(grid, start_cell, goal_cell, expanded);
+    if (exact) target = goal_cell;
+  } else {
+    // Goal blocked, unknown or off the map: aim at the closest traversable cell within tolerance.
+    const int r = static_cast<int>(std::ceil(tol / grid.resolution)) + 1;
+    int best = -1;
+    double best_d = kInf;
+    const int cx = goal_in_map ? gx : gx, cy = gy;
+    for (int y = std::max(0, cy - r); y <= std::min(grid.height - 1, cy + r); ++y) {
+      for (int x = std::max(0, cx - r); x <= std::min(grid.width - 1, cx + r); ++x) {
+        const int c = grid.index(x, y);
+        if (!traversable(grid, c, start_cell)) continue;
+        const double d = distToGoal(c);
+        if (d <= tol && d < best_d) {
+          best_d = d;
+          best = c;
+        }
+      }
+    }
+    if (best >= 0 && search(grid, start_cell, best, expanded)) target = best;
+  }
+  result.expanded = expanded;
+  if (target < 0) {
+    // The last search exhausted the start's component: every reachable cell is closed.
+    if (expanded == 0) search(grid, start_cell, -1, expanded);
+    result.expanded += expanded;
+    double best_d = kInf;
+    const int n = grid.width * grid.height;
+    for (int c = 0; c < n; ++c) {
+      if (!closed_[c]) continue;
+      const double d = distToGoal(c);
+      if (d <= tol && d < best_d) {
+        best_d = d;
+        target = c;
+      }
+    }
+    if (target < 0) {
+      result.status = PlanStatus::kGoalOutsideTolerance;
+      return result;
+    }
+  }
+  result.status = exact ? PlanStatus::kOk : PlanStatus::kOkWithinTolerance;
+  result.cells = extract(start_cell, target);
+  for (size_t i = 1; i < result.cells.size(); ++i)
+    result.cost += edgeWeight(grid, result.cells[i - 1], result.cells[i]);
+  result.poses.reserve(result.cells.size());
+  for (const int c : result.cells) {
+    Pose2D p;
+    grid.mapToWorld(c % grid.width, c / grid.width, p.x, p.y);
+    result.poses.push_back(p);
+  }
+  result.poses.front().x = start.x;
+  result.poses.front().y = start.y;
+  if (exact && result.poses.size() > 1) {
+    result.poses.back().x = goal.x;
+    result.poses.back().y = goal.y;
+  }
+  if (!params_.use_grid_path) smooth(grid, result.poses);
+  orient(result.poses, start, goal);
+  return result;
+}
+
+void GridPlanner::smooth(const CostGridView& grid, std::vector<Pose2D>& poses) const {
+  // A few passes of neighbour averaging; a point only moves where its new cell stays traversable.
+  if (poses.size() < 3) return;
+  for (int pass = 0; pass < 5; ++pass) {
+    for (size_t i = 1; i + 1 < poses.size(); ++i) {
+      const double nx = 0.5 * poses[i].x + 0.25 * (poses[i - 1].x + poses[i + 1].x);
+      const double ny = 0.5 * poses[i].y + 0.25 * (poses[i - 1].y + poses[i + 1].y);
+      int mx, my;
+      if (grid.worldToMap(nx, ny, mx, my) && stepCost(grid.cost(mx, my)) >= 0.0) {
+        poses[i].x = nx;
+        poses[i].y = ny;
+      }
+    }
+  }
+}
+
+void GridPlanner::orient(std::vector<Pose2D>& poses, const Pose2D& start, const Pose2D& goal) const {
+  const int n = static_cast<int>(poses.size());
+  if (n == 0) return;
+  const int w = params_.orientation_window_size;
+  auto along = [&](int i) {
+    const int a = std::max(0, i - w), b = std::min(n - 1, i + w);
+    if (a == b) return goal.yaw;
+    return std::atan2(poses[b].y - poses[a].y, poses[b].x - poses[a].x);
+  };
+  const auto mode = static_cast<OrientationMode>(params_.orientation_mode);
+  for (int i = 0; i < n; ++i) {
+    const double s = n > 1 ? static_cast<double>(i) / (n - 1) : 1.0;
+    switch (mode) {
+      case OrientationMode::kNone: poses[i].yaw = 0.0; break;
+      case OrientationMode::kForward: poses[i].yaw = along(i); break;
+      case OrientationMode::kInterpolate:
+        poses[i].yaw = normalizeAngle(start.yaw + s * normalizeAngle(goal.yaw - start.yaw));
+        break;
+      case OrientationMode::kForwardThenInterpolate: poses[i].yaw = along(i); break;
+      case OrientationMode::kBackward: poses[i].yaw = normalizeAngle(along(i) + M_PI); break;
+      case OrientationMode::kLeftward: poses[i].yaw = normalizeAngle(along(i) + M_PI_2); break;
+      case OrientationMode::kRightward: poses[i].yaw = normalizeAngle(along(i) - M_PI_2); break;
+    }
+  }
+  if (mode == OrientationMode::kForwardThenInterpolate) {
+    const int first = std::max(0, n - 1 - w);
+    const double from = poses[first].yaw;
+    for (int i = first; i < n; ++i) {
+      const double s = n - 1 > first ? static_cast<double>(i - first) / (n - 1 - first) : 1.0;
+      poses[i].yaw = normalizeAngle(from + s * normalizeAngle(goal.yaw - from));
+    }
+  }
+  poses.back().yaw = goal.yaw;
+}
+
+}  // namespace carolo_global_planner

@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.10)
+project(carolo_navigation)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CATKIN_DEPS roscpp actionlib move_base_msgs geometry_msgs nav_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs
+  carolo_costmap carolo_nav_core carolo_global_planner carolo_teb_planner)
+find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
+find_package(pluginlib REQUIRED)
+find_package(Eigen3 REQUIRED)
+catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS ${CATKIN_DEPS})
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+
+add_executable(move_base src/move_base_node.cpp src/move_base.cpp src/recovery_behaviors.cpp)
+target_link_libraries(move_base ${catkin_LIBRARIES} pluginlib::pluginlib)
+add_dependencies(move_base ${catkin_EXPORTED_TARGETS})
+
+# The planner benchmark (driven by bench/bench_planners.py): the ROS-free cores only.
+add_executable(planner_benchmark src/planner_benchmark.cpp)
+if(TARGET carolo_global_planner_core AND TARGET carolo_teb_planner_core)
+  target_link_libraries(planner_benchmark carolo_global_planner_core carolo_teb_planner_core)
+else()
+  target_link_libraries(planner_benchmark ${catkin_LIBRARIES})
+endif()
+
+install(TARGETS move_base planner_benchmark RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_velocity_limiter test/test_velocity_limiter.cpp)
+  target_link_libraries(test_velocity_limiter gtest_main)
+endif()

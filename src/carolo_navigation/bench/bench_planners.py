@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""Benchmark of the planner cores: global A* vs Dijkstra on the 9 x 9 m / 0.05 m window and the TEB
+local planner's control cycle in closed loop. Runs the C++ planner_benchmark binary, prints a table
+and writes bench-results/planners.json (workspace root) with the figures and the machine.
+
+Targets (issue 6): global plan median <= 5 ms (A*); local cycle median <= 10 ms, p95 <= 20 ms.
+"""
+from __future__ import annotations
+
+import json
+import os
+import platform
+import subprocess
+import sys
+from pathlib import Path
+
+WS = Path(__file__).resolve().parents[3]
+
+
+def find_binary() -> Path:
+    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep):
+        candidate = Path(prefix) / "lib" / "carolo_navigation" / "planner_benchmark"
+        if candidate.is_file():
+            return candidate
+    raise FileNotFoundError("planner_benchmark not found under CMAKE_PREFIX_PATH: build carolo_navigation and "
+                            "source its devel space")
+
+
+def cpu_model() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def main() -> int:
+    repeats = int(sys.argv[1]) if len(sys.argv) > 1 else 200
+    proc = subprocess.run([str(find_binary()), str(repeats)], capture_output=True, text=True, timeout=900, check=True)
+    figures = json.loads(proc.stdout)
+    print(f"{'case':28s} {'median ms':>10s} {'p95 ms':>10s}  notes")
+    for name, f in figures.items():
+        notes = ", ".join(f"{k} {v}" for k, v in f.items() if k not in ("median_ms", "p95_ms"))
+        print(f"{name:28s} {f['median_ms']:10.3f} {f['p95_ms']:10.3f}  {notes}")
+    checks = {
+        "global_lane_astar_median_le_5ms": figures["global_lane_astar"]["median_ms"] <= 5.0,
+        "global_diagonal_astar_median_le_5ms": figures["global_diagonal_astar"]["median_ms"] <= 5.0,
+        "local_median_le_10ms": figures["local_teb"]["median_ms"] <= 10.0,
+        "local_p95_le_20ms": figures["local_teb"]["p95_ms"] <= 20.0,
+    }
+    for name, ok in checks.items():
+        print(f"{name:40s} {'ok' if ok else 'MISSED'}")
+    result = {
+        "benchmark": "planners",
+        "repeats": repeats,
+        "figures": figures,
+        "targets_met": checks,
+        "machine": {"nproc": os.cpu_count(), "cpu_model": cpu_model(), "python": platform.python_version()},
+    }
+    out = WS / "bench-results" / "planners.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(result, indent=2) + "\n")
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,56 @@
+// The BaseLocalPlanner plugin: teb_local_planner's parameters, the local costmap as obstacle source,
+// the robot velocity from odometry, and the TebPlanner core.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+
+#include "carolo_nav_core/base_local_planner.h"
+#include "carolo_teb_planner/teb_planner.h"
+
+namespace carolo_teb_planner {
+
+class TebLocalPlannerROS : public carolo_nav_core::BaseLocalPlanner {
+ public:
+  TebLocalPlannerROS() = default;
+  void initialize(std::string name, tf2_ros::Buffer* tf, carolo_costmap::Costmap2DROS* costmap_ros) override;
+  bool computeVelocityCommands(geometry_msgs::Twist& cmd_vel) override;
+  bool isGoalReached() override;
+  bool setPlan(const std::vector<geometry_msgs::PoseStamped>& plan) override;
+  std::vector<geometry_msgs::PoseStamped> localPlan() const override;
+  void reset() override;
+
+ private:
+  void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
+  Velocity robotVelocity();
+  void publishLocalPlan(const std::string& frame);
+
+  tf2_ros::Buffer* tf_ = nullptr;
+  carolo_costmap::Costmap2DROS* costmap_ros_ = nullptr;
+  std::unique_ptr<TebPlanner> planner_;
+  std::string name_;
+  std::vector<Pose2D> plan_;  // in the local costmap frame
+  geometry_msgs::PoseStamped goal_;
+  bool have_plan_ = false;
+  bool goal_reached_ = false;
+  double control_period_ = 0.2;
+  std::vector<uint8_t> snapshot_;
+  ros::Subscriber odom_sub_;
+  ros::Publisher local_plan_pub_;
+  mutable std::mutex odom_mutex_;
+  Velocity odom_vel_;
+  ros::Time odom_stamp_;
+  Velocity last_cmd_;
+  std::vector<geometry_msgs::PoseStamped> local_plan_;
+};
+
+// Reads teb_local_planner's parameters below nh; throws std::invalid_argument naming a bad one.
+TebConfig readTebConfig(const ros::NodeHandle& nh);
+
+}  // namespace carolo_teb_planner

@@ -1,0 +1,26 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>carolo_teb_planner</name>
+  <version>0.1.0</version>
+  <description>A timed-elastic-band local planner (teb_local_planner's parameter names) optimised with
+    ceres, with a feasibility check, fallbacks and loop/oscillation guards, as a
+    carolo_nav_core::BaseLocalPlanner plugin.</description>
+  <maintainer email="carolo@example.org">Carolo stack developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>carolo_nav_core</depend>
+  <depend>carolo_costmap</depend>
+  <depend>roscpp</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_geometry_msgs</depend>
+  <depend>pluginlib</depend>
+  <build_depend>libceres-dev</build_depend>
+  <build_depend>eigen</build_depend>
+  <test_depend>rosunit</test_depend>
+  <export>
+    <carolo_nav_core plugin="${prefix}/blp_plugin.xml"/>
+  </export>
+</package>

@@ -1,0 +1,386 @@
+// TEB core in closed loop with an ideal unicycle: limits, via-points, obstacles, car-like radius,
+// feasibility fallbacks and the loop/oscillation guards. References are analytic geometry.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "carolo_teb_planner/teb_planner.h"
+
+using namespace carolo_teb_planner;
+using carolo_nav_core::CostGridView;
+
+namespace {
+
+struct Grid {
+  int w = 300, h = 200;
+  double res = 0.05, ox = -3.0, oy = -5.0;
+  std::vector<uint8_t> c = std::vector<uint8_t>(300 * 200, 0);
+  CostGridView view() const { return CostGridView{w, h, res, ox, oy, c.data()}; }
+  void box(double x0, double y0, double x1, double y1, uint8_t cost = 254) {
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const double wx = ox + (x + 0.5) * res, wy = oy + (y + 0.5) * res;
+        if (wx >= x0 && wx <= x1 && wy >= y0 && wy <= y1) c[y * w + x] = cost;
+      }
+  }
+  // Distances from (px, py) to every cell centre at or above threshold (brute force).
+  double nearest(double px, double py, int threshold = 253) const {
+    double best = 1e9;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (c[y * w + x] >= threshold && c[y * w + x] != 255)
+          best = std::min(best, std::hypot(ox + (x + 0.5) * res - px, oy + (y + 0.5) * res - py));
+    return best;
+  }
+};
+
+std::vector<Pose2D> straightPlan(double length, double y = 0.0) {
+  std::vector<Pose2D> p;
+  for (double x = 0; x <= length + 1e-9; x += 0.05) p.push_back({x, y, 0.0});
+  return p;
+}
+
+std::vector<Pose2D> arcPlan(double radius, double angle) {
+  std::vector<Pose2D> p;
+  const int n = static_cast<int>(radius * angle / 0.05);
+  for (int i = 0; i <= n; ++i) {
+    const double phi = angle * i / n;
+    p.push_back({radius * std::sin(phi), radius * (1 - std::cos(phi)), phi});
+  }
+  return p;
+}
+
+struct DriveRun {
+  std::vector<Pose2D> trajectory;
+  std::vector<Velocity> commands;
+  std::vector<BandProfile> profiles;
+  std::vector<TimedElasticBand> bands;
+  std::vector<double> cycle_ms;
+  int failures = 0;
+  bool reached = false;
+};
+
+// Drives an ideal unicycle with the planner's commands.
+DriveRun closedLoop(TebPlanner& planner, const std::vector<Pose2D>& plan, const Grid& grid, Pose2D start, int cycles,
+               double period = 0.2) {
+  DriveRun run;
+  Pose2D pose = start;
+  Velocity vel;
+  const CostGridView view = grid.view();
+  for (int k = 0; k < cycles; ++k) {
+    PlanRequest req;
+    req.robot = pose;
+    req.robot_vel = vel;
+    req.plan = plan;
+    req.control_period = period;
+    req.grid = &view;
+    const auto t0 = std::chrono::steady_clock::now();
+    const PlanResult res = planner.plan(req);
+    run.cycle_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    if (!res.ok) { ++run.failures; if (getenv("TEB_DEBUG")) printf("cycle %d fail: %s\n", k, res.message.c_str()); }
+    else {
+      run.profiles.push_back(profileOf(planner.band(), vel, false));
+      run.bands.push_back(planner.band());
+    }
+    vel = res.cmd;
+    run.commands.push_back(vel);
+    // Exact unicycle integration over one period.
+    if (std::abs(vel.omega) > 1e-9) {
+      const double th2 = pose.theta + vel.omega * period;
+      pose.x += vel.v / vel.omega * (std::sin(th2) - std::sin(pose.theta));
+      pose.y -= vel.v / vel.omega * (std::cos(th2) - std::cos(pose.theta));
+      pose.theta = std::atan2(std::sin(th2), std::cos(th2));
+    } else {
+      pose.x += vel.v * period * std::cos(pose.theta);
+      pose.y += vel.v * period * std::sin(pose.theta);
+    }
+    run.trajectory.push_back(pose);
+    const Pose2D& g = plan.back();
+    if (std::hypot(g.x - pose.x, g.y - pose.y) < planner.config().xy_goal_tolerance && std::abs(vel.v) < 0.05) {
+      run.reached = true;
+      break;
+    }
+  }
+  return run;
+}
+
+// Band limits over the first feasibility_check_no_poses segments, where the commands come from.
+void expectBandWithinLimits(const DriveRun& run, const TebConfig& c, double tol) {
+  const size_t k = static_cast<size_t>(c.feasibility_check_no_poses);
+  double worst_v = 0, worst_w = 0, worst_a = 0;
+  for (const auto& p : run.profiles)
+    for (size_t i = 0; i < std::min(k, p.v.size()); ++i) {
+      worst_v = std::max(worst_v, p.v[i] / c.max_vel_x);
+      worst_v = std::max(worst_v, -p.v[i] / std::max(c.max_vel_x_backwards, 1e-9));
+      worst_w = std::max(worst_w, std::abs(p.omega[i]) / c.max_vel_theta);
+      if (i > 0) worst_a = std::max(worst_a, std::abs(p.acc[i]) / c.acc_lim_x);
+    }
+  EXPECT_LE(worst_v, 1.0 + tol) << "band velocity / max_vel_x";
+  EXPECT_LE(worst_w, 1.0 + tol) << "band |omega| / max_vel_theta";
+  EXPECT_LE(worst_a, 1.0 + tol) << "band |acceleration| / acc_lim_x";
+}
+
+void expectCommandsWithinLimits(const DriveRun& run, const TebConfig& c, double period) {
+  Velocity prev;
+  for (const auto& cmd : run.commands) {
+    EXPECT_LE(cmd.v, c.max_vel_x + 1e-9);
+    EXPECT_GE(cmd.v, -c.max_vel_x_backwards - 1e-9);
+    EXPECT_LE(std::abs(cmd.omega), c.max_vel_theta + 1e-9);
+    EXPECT_LE(std::abs(cmd.v - prev.v), c.acc_lim_x * period + 1e-9);
+    EXPECT_LE(std::abs(cmd.omega - prev.omega), c.acc_lim_theta * period + 1e-9);
+    prev = cmd;
+  }
+}
+
+TebConfig thesisConfig() {
+  TebConfig c;  // the thesis's teb configuration (original-stack.md)
+  c.max_global_plan_lookahead_dist = 2.0;
+  c.global_plan_viapoint_sep = 0.5;
+  c.weight_viapoint = 5.0;
+  c.dt_ref = 0.3;
+  c.max_vel_x = 0.7;
+  c.max_vel_x_backwards = 0.2;
+  c.max_vel_theta = 0.3;
+  c.acc_lim_x = 0.5;
+  c.acc_lim_theta = 0.3;
+  c.min_obstacle_dist = 0.25;
+  c.weight_obstacle = 200;
+  c.weight_kinematics_nh = 1000;
+  c.weight_kinematics_forward_drive = 900;
+  return c;
+}
+
+}  // namespace
+
+TEST(TebPlanner, StraightPlanIsFollowedWithinLimits) {
+  TebConfig c = thesisConfig();
+  TebPlanner planner(c);
+  Grid grid;
+  const auto plan = straightPlan(6.0);
+  const DriveRun run = closedLoop(planner, plan, grid, {0, 0, 0}, 120);
+  EXPECT_EQ(run.failures, 0);
+  EXPECT_TRUE(run.reached);
+  double max_lateral = 0, max_v = 0;
+  for (const auto& p : run.trajectory) max_lateral = std::max(max_lateral, std::abs(p.y));
+  for (const auto& v : run.commands) max_v = std::max(max_v, v.v);
+  EXPECT_LT(max_lateral, 0.02);
+  EXPECT_GT(max_v, 0.6);  // time optimality: close to max_vel_x on a straight
+  expectBandWithinLimits(run, c, 0.10);
+  expectCommandsWithinLimits(run, c, 0.2);
+}
+
+TEST(TebPlanner, CurvedPlanIsFollowedViaPoints) {
+  TebConfig c = thesisConfig();
+  c.max_vel_theta = 0.5;
+  TebPlanner planner(c);
+  Grid grid;
+  const double R = 2.0;
+  const auto plan = arcPlan(R, M_PI / 2);
+  const DriveRun run = closedLoop(planner, plan, grid, {0, 0, 0}, 150);
+  EXPECT_EQ(run.failures, 0);
+  EXPECT_TRUE(run.reached);
+  double worst = 0;
+  for (const auto& p : run.trajectory) worst = std::max(worst, std::abs(std::hypot(p.x, p.y - R) - R));
+  EXPECT_LT(worst, 0.08) << "distance to the planned arc";
+  expectBandWithinLimits(run, c, 0.10);
+  expectCommandsWithinLimits(run, c, 0.2);
+}
+
+TEST(TebPlanner, KeepsMinObstacleDistNextToThePlan) {
+  TebConfig c = thesisConfig();
+  TebPlanner planner(c);
+  Grid grid;
+  grid.box(2.4, 0.08, 2.8, 0.5);  // 0.08 m beside the planned line
+  const auto plan = straightPlan(5.0);
+  const DriveRun run = closedLoop(planner, plan, grid, {0, 0, 0}, 120);
+  EXPECT_TRUE(run.reached);
+  double worst = 1e9;
+  for (const auto& p : run.trajectory) worst = std::max(0.0, std::min(worst, grid.nearest(p.x, p.y)));
+  EXPECT_GE(worst, 0.9 * c.min_obstacle_dist) << "closest approach of the robot";
+  for (size_t b = 0; b < run.bands.size(); ++b)
+    for (size_t i = 0; i + 1 < run.bands[b].size(); ++i) {  // the last pose is the fixed local goal on the plan
+      const auto& p = run.bands[b].poses[i];
+      EXPECT_GE(grid.nearest(p[0], p[1]), 0.85 * c.min_obstacle_dist) << "band " << b << " pose " << i << " at " << p[0] << ", " << p[1] << " of " << run.bands[b].size();
+    }
+}
+
+TEST(TebPlanner, CircularFootprintKeepsClearanceFromItsEdge) {
+  TebConfig c = thesisConfig();
+  c.footprint_model.type = FootprintModel::Type::kCircular;
+  c.footprint_model.radius = 0.2245;
+  c.min_obstacle_dist = 0.1;
+  TebPlanner planner(c);
+  Grid grid;
+  grid.box(2.4, 0.15, 2.8, 0.6);
+  const DriveRun run = closedLoop(planner, straightPlan(5.0), grid, {0, 0, 0}, 120);
+  EXPECT_TRUE(run.reached);
+  double worst = 1e9;
+  for (const auto& p : run.trajectory) worst = std::min(worst, grid.nearest(p.x, p.y) - 0.2245);
+  EXPECT_GE(worst, 0.8 * c.min_obstacle_dist);
+}
+
+namespace {
+TebConfig carLikeConfig() {
+  TebConfig c = thesisConfig();
+  c.min_turning_radius = 1.0;
+  c.wheelbase = 0.4;
+  c.max_vel_theta = 0.7;
+  c.weight_kinematics_turning_radius = 100;
+  return c;
+}
+
+void expectNoTurnTighterThan(const DriveRun& run, double radius) {
+  for (const auto& cmd : run.commands)
+    if (std::abs(cmd.omega) > 1e-9) EXPECT_GE(std::abs(cmd.v / cmd.omega), radius - 1e-9);
+  double tightest = 1e9;
+  for (const auto& p : run.profiles)
+    for (size_t i = 0; i < std::min<size_t>(5, p.radius.size()); ++i) tightest = std::min(tightest, p.radius[i]);
+  EXPECT_GE(tightest, 0.95 * radius) << "tightest radius of the bands' first segments";
+}
+}  // namespace
+
+TEST(TebPlanner, CarLikeFollowsAFeasibleCurveWithoutTurningTighter) {
+  const TebConfig c = carLikeConfig();
+  TebPlanner planner(c);
+  Grid grid;
+  const double R = 1.5;
+  const DriveRun run = closedLoop(planner, arcPlan(R, M_PI / 2), grid, {0, 0, 0}, 150);
+  EXPECT_EQ(run.failures, 0);
+  EXPECT_TRUE(run.reached);
+  double worst = 0;
+  for (const auto& p : run.trajectory) worst = std::max(worst, std::abs(std::hypot(p.x, p.y - R) - R));
+  EXPECT_LT(worst, 0.1);
+  expectNoTurnTighterThan(run, c.min_turning_radius);
+}
+
+TEST(TebPlanner, CarLikeNeverTurnsTighterThanItsRadiusOnASharpCorner) {
+  // A 90 degree corner of radius 0.3 m: the car must not follow it tighter than 1 m; it may
+  // swing wide or stop, but never turn sharper.
+  const TebConfig c = carLikeConfig();
+  TebPlanner planner(c);
+  Grid grid;
+  std::vector<Pose2D> plan = straightPlan(2.0);
+  for (const auto& p : arcPlan(0.3, M_PI / 2)) plan.push_back({2.0 + p.x, p.y, p.theta});
+  for (double y = 0.35; y <= 3.0; y += 0.05) plan.push_back({2.3, y, M_PI / 2});
+  const DriveRun run = closedLoop(planner, plan, grid, {0, 0, 0}, 150);
+  if (getenv("TEB_DEBUG"))
+    for (size_t i = 0; i < run.trajectory.size(); ++i)
+      printf("%zu %.2f %.2f %.2f  cmd %.2f %.2f\n", i, run.trajectory[i].x, run.trajectory[i].y,
+             run.trajectory[i].theta, run.commands[i].v, run.commands[i].omega);
+  ASSERT_GT(run.trajectory.size(), 20u);
+  expectNoTurnTighterThan(run, c.min_turning_radius);
+}
+
+TEST(TebPlanner, BlockedPathFallsBackThenBrakesWithinAccLimits) {
+  TebConfig c = thesisConfig();
+  TebPlanner planner(c);
+  Grid grid;
+  grid.box(0.6, -5.0, 0.8, 5.0);  // a wall across the whole corridor
+  const CostGridView view = grid.view();
+  PlanRequest req;
+  req.robot = {0, 0, 0};
+  req.robot_vel = {0.5, 0.1};
+  req.plan = straightPlan(3.0);
+  req.control_period = 0.2;
+  req.grid = &view;
+  const PlanResult res = planner.plan(req);
+  EXPECT_FALSE(res.ok);
+  EXPECT_EQ(res.attempts, 3);
+  EXPECT_NEAR(res.cmd.v, 0.5 - c.acc_lim_x * 0.2, 1e-9);
+  EXPECT_NEAR(res.cmd.omega, std::max(0.0, 0.1 - c.acc_lim_theta * 0.2), 1e-9);
+  EXPECT_TRUE(planner.band().empty());
+}
+
+TEST(TebPlanner, FeasibilityCheckRejectsLoopsAndAcceptsAStraightBand) {
+  TebConfig c = thesisConfig();
+  TebPlanner planner(c);
+  TimedElasticBand straight, loop, spin;
+  for (int i = 0; i < 8; ++i) straight.poses.push_back({0.2 * i, 0.0, 0.0});
+  straight.dts.assign(7, 0.3);
+  EXPECT_EQ(planner.check(straight, {0.6, 0}, false, nullptr), BandIssue::kNone);
+  // A full circle of radius 0.3 m ending where it started, then on along x.
+  for (int i = 0; i <= 12; ++i) {
+    const double a = 2 * M_PI * i / 12;
+    loop.poses.push_back({0.3 * std::sin(a), 0.3 * (1 - std::cos(a)), std::atan2(std::sin(a), std::cos(a))});
+  }
+  for (int i = 1; i <= 3; ++i) loop.poses.push_back({0.2 * i, 0.0, 0.0});
+  loop.dts.assign(loop.poses.size() - 1, 0.3);
+  EXPECT_EQ(planner.check(loop, {0.2, 0}, false, nullptr), BandIssue::kLoop);
+  // Turning on the spot by 120 degrees right at the start.
+  spin.poses = {{0, 0, 0}, {0.0, 0.0, 2.1}, {0.2, 0.0, 0.0}, {0.4, 0.0, 0.0}};
+  spin.dts.assign(3, 0.3);
+  EXPECT_EQ(planner.check(spin, {0, 0}, false, nullptr), BandIssue::kLoop);
+  // Too fast: 0.5 m in 0.3 s.
+  TimedElasticBand fast = straight;
+  fast.poses[1][0] = 0.5;
+  fast.poses[2][0] = 0.7;
+  EXPECT_EQ(planner.check(fast, {0.6, 0}, false, nullptr), BandIssue::kLimits);
+}
+
+TEST(TebPlanner, OscillationDetectorTriggersOnAlternatingTurns) {
+  TebConfig c;
+  TebPlanner planner(c);
+  double t = 0;
+  for (int i = 0; i < 10; ++i, t += 0.2) EXPECT_FALSE(planner.updateOscillation({0.5, 0.2}, t));
+  bool triggered = false;
+  for (int i = 0; i < 10; ++i, t += 0.2) triggered |= planner.updateOscillation({0.5, i % 2 ? 0.2 : -0.2}, t);
+  EXPECT_TRUE(triggered);
+  // It stays on for oscillation_recovery_min_duration after the last flip, then turns off.
+  double off_at = -1;
+  for (int i = 0; i < 40; ++i, t += 0.2)
+    if (!planner.updateOscillation({0.5, 0.2}, t) && off_at < 0) off_at = t;
+  EXPECT_GT(off_at, 0);
+}
+
+TEST(TebPlanner, PrunePlanStartsAtTheRobotAndStopsAtTheLookahead) {
+  const auto plan = straightPlan(6.0);
+  const auto local = TebPlanner::prunePlan(plan, {1.02, 0.3, 0.0}, 2.0, nullptr);
+  ASSERT_FALSE(local.empty());
+  EXPECT_NEAR(local.front().x, 1.0, 1e-9);
+  EXPECT_NEAR(local.back().x, 3.0, 0.051);
+  const auto via = TebPlanner::viaPoints(local, 0.5);
+  ASSERT_EQ(via.size(), 3u);
+  EXPECT_NEAR(via[0].x - local.front().x, 0.5, 0.051);
+}
+
+TEST(FootprintModel, PolygonDistanceMatchesBruteForce) {
+  FootprintModel fp;
+  fp.type = FootprintModel::Type::kPolygon;
+  fp.vertices = {{0.3, 0.2}, {-0.2, 0.2}, {-0.2, -0.2}, {0.3, -0.2}, {0.4, 0.0}};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 300; ++k) {
+    const double x = u(rng), y = u(rng), th = 3 * u(rng), px = u(rng), py = u(rng);
+    // Brute force: dense samples on the transformed outline.
+    double best = 1e9;
+    for (size_t i = 0; i < fp.vertices.size(); ++i) {
+      const auto& a = fp.vertices[i];
+      const auto& b = fp.vertices[(i + 1) % fp.vertices.size()];
+      for (int s = 0; s <= 2000; ++s) {
+        const Eigen::Vector2d l = a + (b - a) * (s / 2000.0);
+        const double wx = x + std::cos(th) * l.x() - std::sin(th) * l.y();
+        const double wy = y + std::sin(th) * l.x() + std::cos(th) * l.y();
+        best = std::min(best, std::hypot(wx - px, wy - py));
+      }
+    }
+    EXPECT_NEAR(std::abs(fp.distance(x, y, th, px, py)), best, 1e-3);
+  }
+  EXPECT_LT(fp.distance(0, 0, 0, 0.1, 0.0), 0.0);  // inside
+  EXPECT_NEAR(fp.boundingRadius(), 0.4, 1e-12);
+}
+
+TEST(TebConfig, ValidateNamesTheBadParameter) {
+  TebConfig c;
+  EXPECT_TRUE(c.validate().empty());
+  c.max_vel_x = -1;
+  EXPECT_NE(c.validate().find("max_vel_x"), std::string::npos);
+  c = TebConfig();
+  c.footprint_model.type = FootprintModel::Type::kPolygon;
+  EXPECT_NE(c.validate().find("footprint_model/vertices"), std::string::npos);
+}
