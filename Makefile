@@ -4,7 +4,7 @@ SCENARIO ?= default
 LAPS ?= 1
 PYTEST_ARGS ?=
 
-.PHONY: all bootstrap build sim test bench lint screenshot clean
+.PHONY: all bootstrap build sim sim-oracle test bench lint screenshot clean
 
 all: build
 
@@ -15,7 +15,13 @@ bootstrap:
 build: bootstrap
 	@bash tools/build.sh
 
+# the whole stack in closed loop, headless, as fast as the machine keeps its rates; prints the metrics
+RTF ?= 1.5
 sim: build
+	@bash tools/run.sh rosrun carolo_eval run_scenario $(SCENARIO) --laps $(LAPS) --rtf $(RTF) --out logs/sim
+
+# the simulator with the ground-truth oracle driver: lap time, real-time factor, sensor rates
+sim-oracle: build
 	@bash tools/run.sh rosrun carolo_bringup run_lap $(SCENARIO) --laps $(LAPS)
 
 test: build

@@ -1,0 +1,16 @@
+cmake_minimum_required(VERSION 3.10)
+project(carolo_eval)
+
+find_package(catkin REQUIRED COMPONENTS rospy carolo_msgs nav_msgs std_msgs rosgraph_msgs)
+
+catkin_python_setup()
+
+catkin_package(CATKIN_DEPENDS rospy carolo_msgs nav_msgs std_msgs rosgraph_msgs)
+
+catkin_install_python(PROGRAMS nodes/tester scripts/run_scenario scripts/bag_metrics
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+endif()

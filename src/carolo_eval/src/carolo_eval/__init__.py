@@ -1,0 +1,2 @@
+"""carolo_eval: ground-truth metrics of a run (the thesis's tester node), a scenario runner and
+the offline rosbag analysis."""

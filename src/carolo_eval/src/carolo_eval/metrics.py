@@ -1,0 +1,376 @@
+"""The metrics of a run from ground truth only, free of ROS: feed time-ordered ground-truth poses
+and the other events (contacts, road found flags, simulator stats, rate-miss warnings), then read
+`result()`.
+
+Definitions (all lengths along the course are arc lengths of the centre line):
+- lane offset: signed lateral offset of the robot centre from the right-lane centre line, + left.
+- out of lane: |lane offset| > (lane width − robot width)/2, i.e. the robot body crosses a lane
+  marking; it is back in the lane below that limit minus `hysteresis`.
+- obstacle zone: around every obstacle on the right lane, from `zone_before` metres before its
+  front to `merge_limit` metres after its rear. Leaving the lane there is an avoidance; leaving
+  it anywhere else (left-lane obstacles included) is a lane departure.
+- avoidance (per right-lane obstacle and lap): the out-of-lane episode under way when the robot
+  centre is alongside the obstacle; start = how far before the obstacle centre it began, end = how
+  far after the centre it ended, merge distance = end − half the obstacle length (from its rear),
+  merged within 2 m per the Carolo rule if that is ≤ `merge_limit`.
+- off-road: the robot centre beyond an outer border marking (|offset from the centre line| >
+  lane width), back on the road below that minus `hysteresis`.
+- collisions: contact events with simulated bodies; a contact with the same body after more than
+  `contact_gap` seconds without one is a new event.
+- an obstacle is passed when the robot centre is `robot width / 2` beyond its rear without a
+  contact with it.
+- the run starts at the first truth sample after the robot moved `start_motion` from where it
+  stood (or at the window's start when one is given) and ends at the last sample fed.
+- rms / max lane offset: over the samples outside obstacle zones (the `_all` variant over all).
+- real-time factor: harmonic mean of the simulator's periodic reports (each covers the same sim
+  time, so this is total sim time / total wall time).
+- controller rate misses: the navigator's cumulative `controller_rate_misses` counter if it
+  publishes one, else the count of WARN+ log lines containing "missed its desired rate" and
+  "control" (throttled lines: a lower bound).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+from carolo_sim.track import Obstacle, Scenario
+
+RATE_MISS_TEXT = "missed its desired rate"
+
+
+@dataclass
+class EvalParams:
+    robot_width: float = 0.449      # m (ArloBot: 2 × 0.2245)
+    hysteresis: float = 0.02        # m
+    zone_before: float = 3.0        # m before a right-lane obstacle's front where an avoidance may start
+    merge_limit: float = 2.0        # m after its rear (the Carolo rule)
+    contact_gap: float = 0.5        # s
+    start_motion: float = 0.02      # m the robot must have moved before the run's clock starts
+
+
+@dataclass
+class Episode:
+    """One stretch out of the lane (or off the road), in unwrapped arc length `u` and time."""
+
+    u_start: float
+    t_start: float
+    u_end: float | None = None
+    t_end: float | None = None
+    max_offset: float = 0.0
+    zone: tuple[int, int] | None = None   # (obstacle index, lap) if it began in an obstacle zone
+
+
+@dataclass
+class Encounter:
+    """An obstacle met on one lap: times the robot reached its zone and got past it."""
+
+    obstacle: int
+    lap: int
+    t_reach: float
+    u_obstacle: float                     # the obstacle centre's unwrapped arc length at this meeting
+    t_pass: float | None = None
+    alongside_episode: int | None = None  # index of the out-of-lane episode under way alongside
+    alongside_seen: bool = False
+
+
+@dataclass
+class Window:
+    start: float = -math.inf
+    stop: float = math.inf
+
+    def contains(self, t: float) -> bool:
+        return self.start <= t <= self.stop
+
+
+class ScenarioEvaluator:
+    """Streaming metrics; truth samples must come in time order, the other events in any order."""
+
+    def __init__(self, scenario: Scenario, params: EvalParams | None = None, window: Window | None = None,
+                 laps_target: int | None = None) -> None:
+        """`laps_target`: the evaluation stops at the sample completing that many laps, and
+        obstacles met beyond them (in the approach zone of the next lap) are not counted."""
+        self.sc = scenario
+        self.laps_target = laps_target
+        self.tr = scenario.track
+        self.p = params or EvalParams()
+        self.window = window or Window()
+        self.limit = (self.tr.lane_width - self.p.robot_width) / 2.0
+        self.right = self.tr.lane_offset("right")
+        self.blocking = [i for i, o in enumerate(scenario.obstacles) if o.lane == "right"]
+        self.started = False
+        self.stopped = False
+        self.t_first = math.nan
+        self.t_last = math.nan
+        self.u0 = 0.0
+        self.u = 0.0
+        self.s_prev = 0.0
+        self.xy_prev: tuple[float, float] | None = None
+        self.anchor: tuple[float, float] | None = None
+        self.distance = 0.0
+        self.lap_ends: list[float] = []
+        self.samples = 0
+        self.sq_sum = 0.0
+        self.sq_sum_all = 0.0
+        self.samples_outside = 0
+        self.max_offset = 0.0
+        self.max_offset_all = 0.0
+        self.lane_offset = math.nan
+        self.lane_episodes: list[Episode] = []
+        self.road_episodes: list[Episode] = []
+        self.encounters: dict[tuple[int, int], Encounter] = {}
+        self.pending: list[tuple[str, float, object]] = []
+        self.contacts: list[tuple[float, str]] = []
+        self.road_flags: list[tuple[float, bool]] = []
+        self.rtf_reports: list[tuple[float, float]] = []
+        self.rate_miss_logs: list[tuple[float, str]] = []
+        self.miss_counter: list[tuple[float, int]] = []
+
+    # -- input ------------------------------------------------------------------------------
+    def add_pose(self, t: float, x: float, y: float) -> None:
+        """A ground-truth position (world frame) at sim time t."""
+        if self.stopped or not self.window.contains(t) or not (math.isfinite(x) and math.isfinite(y)):
+            return
+        if self.started and t <= self.t_last:
+            return
+        s_arr, off_arr = self.tr.project(x, y)
+        s, off = float(s_arr[0]), float(off_arr[0])
+        if not self.started:
+            if not self._moving(t, x, y):
+                return
+            self._start(t, s)
+        else:
+            ds = s - self.s_prev
+            if self.tr.closed:
+                ds = math.remainder(ds, self.tr.length)
+            if abs(ds) < 1.0:  # a jump of the projection between distant segments is no motion
+                self.u += ds
+            self.distance += math.hypot(x - self.xy_prev[0], y - self.xy_prev[1])
+        self.s_prev, self.xy_prev, self.t_last = s, (x, y), t
+        self.samples += 1
+        lap_done = self.u - self.u0 >= (len(self.lap_ends) + 1) * self.tr.length
+        if lap_done:
+            self.lap_ends.append(t)
+        lane = off - self.right
+        self.lane_offset = lane
+        zone = self._zone(self.u)
+        self.sq_sum_all += lane * lane
+        self.max_offset_all = max(self.max_offset_all, abs(lane))
+        if zone is None:
+            self.sq_sum += lane * lane
+            self.samples_outside += 1
+            self.max_offset = max(self.max_offset, abs(lane))
+        self._episode(self.lane_episodes, abs(lane), self.limit, t, zone)
+        self._episode(self.road_episodes, abs(off), self.tr.lane_width, t, None)
+        self._encounters(t)
+        if lap_done and self.laps_target is not None and self.laps >= self.laps_target:
+            self.stop()  # the run ends with the sample completing its last lap
+
+    def add_contact(self, t: float, bodies: list[str]) -> None:
+        self._event("contact", t, bodies)
+
+    def add_road(self, t: float, found: bool) -> None:
+        self._event("road", t, bool(found))
+
+    def add_stats(self, t: float, real_time_factor: float) -> None:
+        self._event("rtf", t, float(real_time_factor))
+
+    def add_log(self, t: float, level: int, text: str) -> None:
+        """A log line (rosgraph_msgs/Log levels: WARN = 4)."""
+        if level >= 4 and RATE_MISS_TEXT in text:
+            self._event("miss_log", t, text)
+
+    def add_miss_counter(self, t: float, count: int) -> None:
+        self._event("miss_counter", t, int(count))
+
+    def stop(self) -> None:
+        """Freeze at the last truth sample: later events are ignored."""
+        if self.started:
+            self.window = Window(self.window.start if math.isfinite(self.window.start) else self.t_first,
+                                 self.t_last)
+        self.stopped = True
+
+    # -- state ------------------------------------------------------------------------------
+    @property
+    def laps(self) -> int:
+        return len(self.lap_ends)
+
+    @property
+    def progress(self) -> float:
+        return self.u - self.u0 if self.started else 0.0
+
+    def _moving(self, t: float, x: float, y: float) -> bool:
+        """The run starts when the robot first moves (the simulator runs before the driver is up),
+        or at once inside an explicitly given window."""
+        if math.isfinite(self.window.start):
+            return True
+        if self.anchor is None:
+            self.anchor = (x, y)
+        return math.hypot(x - self.anchor[0], y - self.anchor[1]) > self.p.start_motion
+
+    def _start(self, t: float, s: float) -> None:
+        self.started = True
+        self.t_first = t
+        self.u0 = self.u = s
+        self.window = Window(t, self.window.stop)
+        pending, self.pending = self.pending, []
+        for kind, te, value in pending:
+            self._event(kind, te, value)
+
+    def _event(self, kind: str, t: float, value: object) -> None:
+        if not self.started:
+            if not self.stopped:
+                self.pending.append((kind, t, value))
+            return
+        if not self.window.contains(t):
+            return
+        if kind == "contact":
+            self.contacts.extend((t, b) for b in value)
+        elif kind == "road":
+            self.road_flags.append((t, value))
+        elif kind == "rtf":
+            self.rtf_reports.append((t, value))
+        elif kind == "miss_log":
+            self.rate_miss_logs.append((t, value))
+        elif kind == "miss_counter":
+            self.miss_counter.append((t, value))
+
+    def _obstacle_d(self, u: float, ob: Obstacle) -> tuple[float, int]:
+        """Signed distance along the course from the obstacle's centre to the robot at unwrapped
+        arc length u, and the lap of this meeting (1: the first time the robot comes by)."""
+        if not self.tr.closed:
+            return u - ob.s, 1
+        d = math.remainder(u - ob.s, self.tr.length)
+        return d, math.floor((u - d - self.u0) / self.tr.length + 1e-9) + 1
+
+    def _zone(self, u: float) -> tuple[int, int] | None:
+        for i in self.blocking:
+            ob = self.sc.obstacles[i]
+            d, lap = self._obstacle_d(u, ob)
+            if -(ob.length / 2 + self.p.zone_before) <= d <= ob.length / 2 + self.p.merge_limit:
+                return i, lap
+        return None
+
+    def _episode(self, episodes: list[Episode], value: float, limit: float, t: float,
+                 zone: tuple[int, int] | None) -> None:
+        current = episodes[-1] if episodes and episodes[-1].t_end is None else None
+        if current is None and value > limit:
+            episodes.append(Episode(self.u, t, max_offset=value, zone=zone))
+        elif current is not None:
+            current.max_offset = max(current.max_offset, value)
+            if value < limit - self.p.hysteresis:
+                current.u_end, current.t_end = self.u, t
+
+    def _encounters(self, t: float) -> None:
+        for i, ob in enumerate(self.sc.obstacles):
+            d, lap = self._obstacle_d(self.u, ob)
+            key = (i, lap)
+            if d < -(ob.length / 2 + self.p.zone_before):
+                continue
+            enc = self.encounters.get(key)
+            if enc is None:
+                if d > ob.length / 2 + self.p.merge_limit:
+                    continue  # started beyond this obstacle: not met on this lap
+                enc = self.encounters[key] = Encounter(i, lap, t, self.u - d)
+            if not enc.alongside_seen and d >= 0.0:
+                enc.alongside_seen = True
+                active = self.lane_episodes and self.lane_episodes[-1].t_end is None
+                enc.alongside_episode = len(self.lane_episodes) - 1 if active else None
+            if enc.t_pass is None and d >= ob.length / 2 + self.p.robot_width / 2:
+                enc.t_pass = t
+
+    # -- output -----------------------------------------------------------------------------
+    def _collision_events(self) -> list[tuple[float, str]]:
+        events, last = [], {}
+        for t, body in sorted(self.contacts):
+            if t - last.get(body, -math.inf) > self.p.contact_gap:
+                events.append((t, body))
+            last[body] = t
+        return events
+
+    def _avoidance(self, enc: Encounter, contacts: list[tuple[float, str]]) -> dict:
+        ob = self.sc.obstacles[enc.obstacle]
+        body = f"obstacle_{enc.obstacle}"
+        t_end = (enc.t_pass if enc.t_pass is not None else self.t_last) + self.p.contact_gap
+        collided = any(b == body and enc.t_reach <= t <= t_end for t, b in contacts)
+        out = {"obstacle": enc.obstacle, "lap": enc.lap, "lane": ob.lane, "s": ob.s,
+               "passed": enc.t_pass is not None and not collided, "collided": collided}
+        if ob.lane != "right":
+            return out
+        start = end = None
+        merge = 0.0 if enc.alongside_seen else None
+        finished = enc.alongside_seen
+        if enc.alongside_episode is not None:
+            ep = self.lane_episodes[enc.alongside_episode]
+            start = enc.u_obstacle - ep.u_start
+            end = (ep.u_end if ep.u_end is not None else self.u) - enc.u_obstacle
+            merge = max(0.0, end - ob.length / 2)
+            finished = ep.u_end is not None
+        out.update({"start_before_m": _r(start), "end_after_m": _r(end), "merge_distance_m": _r(merge),
+                    "merge_finished": finished,
+                    "merged_within_2m": bool(finished and merge is not None and merge <= self.p.merge_limit)})
+        return out
+
+    def result(self) -> dict:
+        duration = self.t_last - self.t_first if self.started else 0.0
+        contacts = self._collision_events()
+        encounters = sorted(self.encounters.values(), key=lambda e: (e.t_reach, e.obstacle))
+        if self.laps_target is not None and self.laps >= self.laps_target:
+            encounters = [e for e in encounters if e.lap <= self.laps_target]
+        avoid = [self._avoidance(e, contacts) for e in encounters]
+        right = [a for a in avoid if a["lane"] == "right" and "merge_distance_m" in a]
+        merges = [a["merge_distance_m"] for a in right if a["merge_distance_m"] is not None]
+        departures = [e for e in self.lane_episodes if e.zone is None]
+        out_time = sum((e.t_end if e.t_end is not None else self.t_last) - e.t_start for e in departures)
+        found = [f for _, f in self.road_flags]
+        rtfs = [v for _, v in self.rtf_reports if v > 0]
+        if self.miss_counter:
+            misses, miss_source = max(c for _, c in self.miss_counter), "counter"
+        else:
+            misses = sum(1 for _, m in self.rate_miss_logs if "control" in m.lower())
+            miss_source = "log"
+        by_body: dict[str, int] = {}
+        for _, b in contacts:
+            by_body[b] = by_body.get(b, 0) + 1
+        return {
+            "scenario": self.sc.name, "scenario_source": self.sc.source, "track": self.tr.name,
+            "track_length_m": _r(self.tr.length),
+            "window": [_r(self.window.start, 4), _r(self.t_last, 4)] if self.started else [None, None],
+            "samples": self.samples,
+            "laps_completed": self.laps,
+            "lap_times_s": [_r(b - a) for a, b in zip([self.t_first, *self.lap_ends], self.lap_ends, strict=False)],
+            "progress_m": _r(self.progress),
+            "distance_m": _r(self.distance),
+            "duration_s": _r(duration),
+            "mean_speed_mps": _r(self.distance / duration if duration > 0 else 0.0),
+            "lane_departure_limit_m": _r(self.limit, 4),
+            "lane_departures": len(departures),
+            "departure_events": [{"t": _r(e.t_start), "s": _r(float(self.tr.wrap(e.u_start))),
+                                  "max_offset_m": _r(e.max_offset)} for e in departures],
+            "time_out_of_lane_s": _r(out_time),
+            "offroad_events": len(self.road_episodes),
+            "collisions": len(contacts),
+            "collisions_by_body": by_body,
+            "obstacles_total": len(avoid),
+            "obstacles_passed": sum(1 for a in avoid if a["passed"]),
+            "avoidances_total": len(right),
+            "merges_within_2m": sum(1 for a in right if a["merged_within_2m"]),
+            "max_merge_distance_m": _r(max(merges)) if merges else None,
+            "avoidances": avoid,
+            "rms_lane_offset_m": _r(math.sqrt(self.sq_sum / self.samples_outside) if self.samples_outside else 0.0),
+            "max_lane_offset_m": _r(self.max_offset),
+            "rms_lane_offset_all_m": _r(math.sqrt(self.sq_sum_all / self.samples) if self.samples else 0.0),
+            "max_lane_offset_all_m": _r(self.max_offset_all),
+            "detection_rate": _r(float(np.mean(found)), 4) if found else None,
+            "road_messages": len(found),
+            "real_time_factor": _r(len(rtfs) / sum(1.0 / v for v in rtfs)) if rtfs else None,
+            "rtf_reports": len(rtfs),
+            "controller_rate_misses": misses,
+            "controller_rate_misses_source": miss_source,
+            "rate_miss_warnings": len(self.rate_miss_logs),
+            "params": asdict(self.p),
+        }
+
+
+def _r(v: float | None, digits: int = 3) -> float | None:
+    return None if v is None or not math.isfinite(v) else round(float(v), digits)

@@ -1,0 +1,1 @@
+"""PoseFinder: navigation goals on the right lane from the detected road (thesis §4.3)."""

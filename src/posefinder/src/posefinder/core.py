@@ -1,0 +1,253 @@
+"""The PoseFinder's decision logic, free of ROS: road lines → a predicted right-lane centre in the
+odom frame (circle or line fit) → a goal ahead of the robot, with the map goal on top.
+
+Frames: road lines arrive in the robot frame (base_footprint) of their stamp; the node gives the
+odom pose of that stamp, so the prediction is kept in odom and stays valid while the robot moves
+(prediction from odometry) until `prediction_timeout` has passed without a new fit."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from posefinder.geometry import (
+    CirclePath,
+    LinePath,
+    Path,
+    Pose2D,
+    finite_points,
+    fit_circle,
+    fit_line,
+    mean_goal,
+)
+from posefinder.map_goal import Grid, map_goal
+
+LINE_NAMES = ("lineLeft", "lineMiddle", "lineRight", "laneLeft", "laneRight")
+MIN_LANE_WIDTH, MAX_LANE_WIDTH = 0.6, 1.2  # m; a reported width outside is not trusted
+POLY_STEP = 0.1  # m between points sampled from a line's polynomial when it lacks measured points
+
+
+@dataclass
+class Params:
+    """Defaults and ranges of the thesis (table 4.1); GoalAngle is in units of π as there."""
+
+    CRadThresh: float = 6.0          # m (0.5–20): larger fitted radii use the line fit
+    GoalDist: float = 4.0            # m (0.5–20): keep below half the costmap width
+    GoalAngle: float = 0.33          # π (0.1–2): the circle goal's arc is capped at this angle
+    reductionradius: float = 2.0     # m (0.25–2.5): map cells closer than this merge
+    MapCostThresh: float = 50.0      # (0–100): map cells above this are road markings
+    rate: float = 2.0                # Hz: a new goal this often, so it is never reached
+    prediction_timeout: float = 3.0  # s a fit stays valid without a new one
+    max_extrapolation: float = 0.5   # m a goal may lie beyond the farthest detected point (along the road)
+    min_goal_dist: float = 1.0       # m; the goal never comes closer than this
+    lane_width: float = 0.9          # m, used when the detection reports no plausible width
+    min_points: int = 3              # points a line needs to be fitted
+    use_map: bool = True             # map goal first when a map exists
+    map_fov: float = 2.0944          # rad, field of view of the map goal (±60°)
+    map_timeout: float = 10.0        # s; an older map is ignored
+
+
+@dataclass
+class LineInput:
+    """One carolo_msgs/RoadLine: measured points (N×2, robot frame) and its polynomial."""
+
+    valid: bool = False
+    points: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    coefficients: tuple[float, ...] = ()
+    x_min: float = 0.0
+    x_max: float = 0.0
+
+    def support(self, min_points: int) -> np.ndarray:
+        """The measured points, or points of the polynomial over its domain when too few."""
+        if not self.valid:
+            return np.zeros((0, 2))
+        pts = finite_points(self.points)
+        if pts.shape[0] >= min_points or not self.coefficients or not self.x_max > self.x_min:
+            return pts
+        xs = np.arange(self.x_min, self.x_max + 1e-9, POLY_STEP)
+        poly = np.column_stack([xs, np.polynomial.polynomial.polyval(xs, list(self.coefficients))])
+        return finite_points(poly)
+
+
+@dataclass
+class RoadInput:
+    found: bool
+    lines: dict[str, LineInput]
+    lane_width_left: float = 0.0
+    lane_width_right: float = 0.0
+
+
+@dataclass(frozen=True)
+class Prediction:
+    """Right-lane centre estimates in the odom frame from one road message."""
+
+    paths: tuple[Path, ...]
+    method: str          # "circle" or "line"
+    sources: tuple[str, ...]
+    stamp: float
+    fit_pose: Pose2D
+    reach: tuple[tuple[float, float], ...] = ()  # per path: the farthest supported point (odom)
+
+
+@dataclass(frozen=True)
+class Goal:
+    x: float
+    y: float
+    yaw: float
+    method: str          # "map", "circle", "line"
+
+    def finite(self) -> bool:
+        return all(math.isfinite(v) for v in (self.x, self.y, self.yaw))
+
+
+def plausible_width(width: float, default: float) -> float:
+    return float(width) if MIN_LANE_WIDTH <= width <= MAX_LANE_WIDTH else default
+
+
+def right_lane_sources(road: RoadInput, p: Params) -> list[tuple[str, np.ndarray, float]]:
+    """(line name, points, offset to the right-lane centre, + to the right of travel) of the
+    lines that bound the right lane; fallbacks: one of them, the detected lane centre, the left
+    border."""
+    w_right = plausible_width(road.lane_width_right, p.lane_width)
+    w_left = plausible_width(road.lane_width_left, p.lane_width)
+    offsets = {"lineMiddle": w_right / 2, "lineRight": -w_right / 2, "laneRight": 0.0,
+               "lineLeft": w_left + w_right / 2}
+    usable = {}
+    for name in offsets:
+        line = road.lines.get(name)
+        if line is not None:
+            pts = line.support(p.min_points)
+            if pts.shape[0] >= p.min_points:
+                usable[name] = pts
+    for group in (("lineMiddle", "lineRight"), ("lineMiddle",), ("lineRight",), ("laneRight",), ("lineLeft",)):
+        if all(n in usable for n in group):
+            return [(n, usable[n], offsets[n]) for n in group]
+    return []
+
+
+ORIGIN = Pose2D(0.0, 0.0, 0.0)
+
+
+def circle_paths(sources: list[tuple[str, np.ndarray, float]], p: Params) -> list[Path] | None:
+    """Circle paths offset to the lane centre, or None when the circle approximation does not
+    apply: a collinear fit, a lane-centre radius (mean over the sources) above CRadThresh (the
+    road is straight), or fits that disagree (opposite turns, centres apart by over a lane)."""
+    paths: list[CirclePath] = []
+    centres = []
+    for _, pts, offset in sources:
+        circle = fit_circle(pts, p.min_points)
+        if circle is None:
+            return None
+        lane = CirclePath.along(circle, ORIGIN).offset_right(offset)
+        if lane is None:
+            return None
+        paths.append(lane)
+        centres.append((circle.cx, circle.cy))
+    if np.mean([pa.circle.r for pa in paths]) > p.CRadThresh:
+        return None
+    if len({pa.ccw for pa in paths}) > 1:
+        return None
+    if len(centres) == 2 and math.dist(*centres) > p.lane_width:
+        return None
+    return list(paths)
+
+
+def line_paths(sources: list[tuple[str, np.ndarray, float]], p: Params) -> list[Path]:
+    paths: list[Path] = []
+    for _, pts, offset in sources:
+        line = fit_line(pts, p.min_points)
+        if line is not None:
+            paths.append(LinePath.along(line, ORIGIN).offset_right(offset))
+    return paths
+
+
+def predict(road: RoadInput, fit_pose: Pose2D, stamp: float, p: Params) -> Prediction | None:
+    """The right-lane centre from a road message seen at `fit_pose` (odom); None if no line
+    supports a fit."""
+    if not road.found:
+        return None
+    sources = right_lane_sources(road, p)
+    if not sources:
+        return None
+    names = tuple(n for n, _, _ in sources)
+    paths = circle_paths(sources, p)
+    method = "circle"
+    if paths is None:
+        paths, method = line_paths(sources, p), "line"
+    if not paths:
+        return None
+    reach = []
+    for pa, (_, pts, _) in zip(paths, sources, strict=True):
+        along = [pa.advance(0.0, 0.0, float(x), float(y)) for x, y in pts]
+        far = pts[int(np.argmax(along))]
+        reach.append(tuple(fit_pose.to_parent(far[None, :])[0]))
+    return Prediction(tuple(pa.transformed(fit_pose) for pa in paths), method, names, stamp, fit_pose, tuple(reach))
+
+
+def goal_distance(path: Path, reach: tuple[float, float] | None, robot: Pose2D, p: Params) -> float:
+    """GoalDist, shortened to at most max_extrapolation beyond the farthest detected point (a
+    curve beginning beyond the view would put a farther goal off the lane), never below
+    min_goal_dist."""
+    if reach is None:
+        return p.GoalDist
+    ahead = path.advance(robot.x, robot.y, reach[0], reach[1]) + p.max_extrapolation
+    return max(min(p.GoalDist, ahead), min(p.min_goal_dist, p.GoalDist))
+
+
+def goal_from_prediction(pred: Prediction, robot: Pose2D, p: Params) -> Goal | None:
+    reach = pred.reach or (None,) * len(pred.paths)
+    goals = [pa.goal(robot.x, robot.y, goal_distance(pa, r, robot, p), p.GoalAngle * math.pi)
+             for pa, r in zip(pred.paths, reach, strict=True)]
+    g = mean_goal(goals)
+    goal = Goal(g.x, g.y, g.yaw, pred.method)
+    return goal if goal.finite() else None
+
+
+class PoseFinder:
+    """Holds the latest prediction and map; `goal` picks map → circle → line."""
+
+    def __init__(self, params: Params | None = None) -> None:
+        self.params = params or Params()
+        self.prediction: Prediction | None = None
+        self.grid: Grid | None = None
+        self.grid_stamp = -math.inf
+        self.last_road_result = "none"
+
+    def update_road(self, road: RoadInput, fit_pose: Pose2D, stamp: float) -> Prediction | None:
+        pred = predict(road, fit_pose, stamp, self.params)
+        self.last_road_result = pred.method if pred else ("not found" if not road.found else "no usable line")
+        if pred is not None and (self.prediction is None or stamp >= self.prediction.stamp):
+            self.prediction = pred
+        return pred
+
+    def update_map(self, grid: Grid, stamp: float) -> None:
+        self.grid, self.grid_stamp = grid, stamp
+
+    def prediction_valid(self, now: float) -> bool:
+        return self.prediction is not None and now - self.prediction.stamp <= self.params.prediction_timeout
+
+    def goal(self, robot: Pose2D, now: float, odom_to_map: Pose2D | None = None) -> Goal | None:
+        """The goal in odom for the robot's odom pose at `now`; `odom_to_map` is the pose of the
+        odom frame in the map frame (None: no map goal)."""
+        p = self.params
+        fitted = None
+        if self.prediction_valid(now):
+            fitted = goal_from_prediction(self.prediction, robot, p)
+        mapped = self._map_goal(robot, now, odom_to_map, fitted)
+        return mapped or fitted
+
+    def _map_goal(self, robot: Pose2D, now: float, odom_to_map: Pose2D | None, fitted: Goal | None) -> Goal | None:
+        p = self.params
+        if not p.use_map or self.grid is None or odom_to_map is None or now - self.grid_stamp > p.map_timeout:
+            return None
+        robot_map = odom_to_map.compose(robot)
+        found = map_goal(self.grid, robot_map, p.GoalDist, p.MapCostThresh, p.map_fov, p.reductionradius)
+        if found is None:
+            return None
+        centre = odom_to_map.to_local(np.array([[found.x, found.y]]))[0]
+        # the mean of the markings is the road's middle; the yaw comes from the approximation
+        yaw = fitted.yaw if fitted else math.atan2(centre[1] - robot.y, centre[0] - robot.x)
+        half = p.lane_width / 2
+        goal = Goal(float(centre[0] + half * math.sin(yaw)), float(centre[1] - half * math.cos(yaw)), yaw, "map")
+        return goal if goal.finite() else None

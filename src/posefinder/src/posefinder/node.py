@@ -1,0 +1,184 @@
+"""ROS glue of the PoseFinder: road and map in, tf for the odom pose, move_base goals out."""
+from __future__ import annotations
+
+import dataclasses
+import math
+import threading
+
+import actionlib
+import numpy as np
+import rospy
+import tf2_ros
+from dynamic_reconfigure.server import Server
+from geometry_msgs.msg import PoseStamped, Quaternion
+from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from nav_msgs.msg import OccupancyGrid
+from nav_msgs.msg import Path as PathMsg
+from std_msgs.msg import String
+
+from carolo_msgs.msg import Road as RoadMsg
+from carolo_msgs.msg import RoadLine
+from posefinder.cfg import PoseFinderConfig
+from posefinder.core import LINE_NAMES, Goal, LineInput, Params, PoseFinder, RoadInput
+from posefinder.geometry import Pose2D
+from posefinder.map_goal import Grid
+
+WARN_PERIOD = 5.0
+PATH_PREVIEW = 6.0  # m of predicted lane centre published for rviz
+
+
+def yaw_of(q: Quaternion) -> float:
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+def quaternion(yaw: float) -> Quaternion:
+    return Quaternion(0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+
+
+def pose_of(transform) -> Pose2D:
+    t = transform.transform
+    return Pose2D(t.translation.x, t.translation.y, yaw_of(t.rotation))
+
+
+def line_input(msg: RoadLine) -> LineInput:
+    pts = np.array([[p.x, p.y] for p in msg.points], float).reshape(-1, 2)
+    return LineInput(bool(msg.valid), pts, tuple(msg.coefficients), float(msg.x_min), float(msg.x_max))
+
+
+def road_input(msg: RoadMsg) -> RoadInput:
+    return RoadInput(bool(msg.found), {n: line_input(getattr(msg, n)) for n in LINE_NAMES},
+                     float(msg.laneWidthLeft), float(msg.laneWidthRight))
+
+
+def grid_of(msg: OccupancyGrid) -> Grid | None:
+    info = msg.info
+    if info.width * info.height != len(msg.data) or info.resolution <= 0:
+        return None
+    o = info.origin
+    return Grid(np.asarray(msg.data, dtype=np.int16).reshape(info.height, info.width), float(info.resolution),
+                Pose2D(o.position.x, o.position.y, yaw_of(o.orientation)))
+
+
+class PoseFinderNode:
+    """In: roadDetection/road, map (optional), tf odom → base_footprint (the EKF's odometry).
+    Out: goals to the move_base action at `rate`; ~goal (PoseStamped), ~prediction (Path),
+    ~method (String) for rviz and tests."""
+
+    def __init__(self) -> None:
+        self.goal_frame = rospy.get_param("~goal_frame", "odom")
+        self.base_frame = rospy.get_param("~base_frame", "base_footprint")
+        self.map_frame = rospy.get_param("~map_frame", "map")
+        self.tf_timeout = float(rospy.get_param("~tf_timeout", 0.1))
+        self.lock = threading.Lock()
+        self.finder = PoseFinder(Params())
+        self.active = False
+        self.tf_buffer = tf2_ros.Buffer(rospy.Duration(10.0))
+        self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        self.client = actionlib.SimpleActionClient(rospy.get_param("~action", "move_base"), MoveBaseAction)
+        self.goal_pub = rospy.Publisher("~goal", PoseStamped, queue_size=2)
+        self.path_pub = rospy.Publisher("~prediction", PathMsg, queue_size=2)
+        self.method_pub = rospy.Publisher("~method", String, queue_size=2)
+        self.timer: rospy.Timer | None = None
+        self.timer_rate = 0.0
+        self.reconfigure = Server(PoseFinderConfig, self.on_reconfigure)
+        rospy.Subscriber("roadDetection/road", RoadMsg, self.on_road, queue_size=2)
+        rospy.Subscriber("map", OccupancyGrid, self.on_map, queue_size=1)
+
+    def on_reconfigure(self, config, _level):
+        names = {f.name for f in dataclasses.fields(Params)}
+        values = {k: config[k] for k in names if k in config}
+        with self.lock:
+            self.finder.params = dataclasses.replace(self.finder.params, **values)
+            rate = self.finder.params.rate
+        if rate != self.timer_rate:
+            if self.timer is not None:
+                self.timer.shutdown()
+            self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_timer)
+            self.timer_rate = rate
+        return config
+
+    def lookup(self, target: str, source: str, stamp: rospy.Time) -> Pose2D | None:
+        try:
+            return pose_of(self.tf_buffer.lookup_transform(target, source, stamp, rospy.Duration(self.tf_timeout)))
+        except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException) as e:
+            rospy.logwarn_throttle(WARN_PERIOD, f"posefinder: no transform {target} -> {source} at "
+                                   f"{stamp.to_sec():.3f}: {e}")
+            return None
+
+    def on_road(self, msg: RoadMsg) -> None:
+        if msg.header.frame_id and msg.header.frame_id != self.base_frame:
+            rospy.logwarn_throttle(WARN_PERIOD, f"posefinder: road in frame '{msg.header.frame_id}', expected "
+                                   f"'{self.base_frame}'; dropped")
+            return
+        fit_pose = self.lookup(self.goal_frame, self.base_frame, msg.header.stamp)
+        if fit_pose is None:
+            return
+        with self.lock:
+            self.finder.update_road(road_input(msg), fit_pose, msg.header.stamp.to_sec())
+
+    def on_map(self, msg: OccupancyGrid) -> None:
+        grid = grid_of(msg)
+        if grid is None:
+            rospy.logwarn_throttle(WARN_PERIOD, f"posefinder: map of {msg.info.width}x{msg.info.height} cells "
+                                   f"with {len(msg.data)} values or resolution {msg.info.resolution}; dropped")
+            return
+        with self.lock:
+            self.finder.update_map(grid, msg.header.stamp.to_sec())
+
+    def on_timer(self, _event) -> None:
+        now = rospy.Time.now()
+        robot = self.lookup(self.goal_frame, self.base_frame, rospy.Time(0))
+        if robot is None:
+            return
+        odom_to_map = None
+        if self.finder.grid is not None:
+            odom_to_map = self.lookup(self.map_frame, self.goal_frame, rospy.Time(0))
+        with self.lock:
+            goal = self.finder.goal(robot, now.to_sec(), odom_to_map)
+            prediction = self.finder.prediction if self.finder.prediction_valid(now.to_sec()) else None
+        if goal is None:
+            self.stop(now)
+            return
+        self.send(goal, now)
+        if prediction is not None and self.path_pub.get_num_connections():
+            self.publish_prediction(prediction.paths[0], robot, now)
+
+    def stop(self, now: rospy.Time) -> None:
+        if self.active:
+            rospy.logwarn(f"posefinder: no road prediction for {self.finder.params.prediction_timeout:.1f} s; "
+                          "cancelling the goal")
+            self.client.cancel_all_goals()
+            self.active = False
+        self.method_pub.publish(String("none"))
+
+    def send(self, goal: Goal, now: rospy.Time) -> None:
+        target = MoveBaseGoal()
+        target.target_pose.header.frame_id = self.goal_frame
+        target.target_pose.header.stamp = now
+        target.target_pose.pose.position.x = goal.x
+        target.target_pose.pose.position.y = goal.y
+        target.target_pose.pose.orientation = quaternion(goal.yaw)
+        if not self.client.wait_for_server(rospy.Duration(0.01)):
+            rospy.logwarn_throttle(WARN_PERIOD, "posefinder: move_base action server not available yet")
+        else:
+            self.client.send_goal(target)
+            self.active = True
+        self.goal_pub.publish(target.target_pose)
+        self.method_pub.publish(String(goal.method))
+
+    def publish_prediction(self, path, robot: Pose2D, now: rospy.Time) -> None:
+        msg = PathMsg()
+        msg.header.frame_id, msg.header.stamp = self.goal_frame, now
+        for x, y in path.sample(robot.x, robot.y, PATH_PREVIEW):
+            ps = PoseStamped()
+            ps.header = msg.header
+            ps.pose.position.x, ps.pose.position.y = float(x), float(y)
+            ps.pose.orientation.w = 1.0
+            msg.poses.append(ps)
+        self.path_pub.publish(msg)
+
+
+def main() -> None:
+    rospy.init_node("posefinder")
+    PoseFinderNode()
+    rospy.spin()

@@ -1,0 +1,247 @@
+"""Goals on analytic roads against the analytic right-lane centre; fallbacks, degenerate input,
+prediction from odometry and the map → circle → line hierarchy."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pytest
+from posefinder.core import LineInput, Params, PoseFinder, RoadInput, predict
+from posefinder.geometry import Pose2D
+from posefinder.map_goal import Grid
+
+W = 0.9  # lane width
+
+
+@dataclass
+class AnalyticRoad:
+    """A road whose middle marking is a straight (curvature 0) or a circle of radius 1/|k| (k > 0
+    turns left), starting at the world origin heading +x."""
+
+    k: float
+
+    def point(self, s: np.ndarray, offset: float) -> np.ndarray:
+        """World points at arc length s of the middle marking, `offset` to the left."""
+        s = np.asarray(s, float)
+        if self.k == 0.0:
+            return np.column_stack([s, np.full_like(s, offset)])
+        r = 1.0 / self.k
+        phi = s * self.k
+        return np.column_stack([(r - offset) * np.sin(phi), r - (r - offset) * np.cos(phi)])
+
+    def heading(self, s: float) -> float:
+        return s * self.k
+
+    def lane_pose(self, s: float) -> Pose2D:
+        p = self.point(np.array([s]), -W / 2)[0]
+        return Pose2D(float(p[0]), float(p[1]), self.heading(s))
+
+    def lane_distance(self, x: float, y: float) -> float:
+        """Distance of a point from the right-lane centre."""
+        if self.k == 0.0:
+            return abs(y + W / 2)
+        r = 1.0 / self.k
+        return abs(math.hypot(x, y - r) - (abs(r) + W / 2 * np.sign(self.k)))
+
+    def expected_goal(self, s: float, p: Params) -> tuple[float, float, float]:
+        """The analytic goal: along the right-lane centre from s by GoalDist, the arc capped by
+        GoalAngle (for a straight: GoalDist ahead)."""
+        if self.k == 0.0:
+            q = self.point(np.array([s + p.GoalDist]), -W / 2)[0]
+            return float(q[0]), float(q[1]), 0.0
+        r_lane = abs(1.0 / self.k) + math.copysign(W / 2, self.k)
+        angle = min(p.GoalAngle * math.pi, p.GoalDist / r_lane)
+        ds_mid = angle * abs(1.0 / self.k)  # the same angle on the middle marking
+        q = self.point(np.array([s + ds_mid]), -W / 2)[0]
+        return float(q[0]), float(q[1]), self.heading(s + ds_mid)
+
+    def road(self, robot: Pose2D, noise: float = 0.0, seed: int = 0, lines: tuple[str, ...] =
+             ("lineLeft", "lineMiddle", "lineRight", "laneRight"), s_robot: float = 0.0) -> RoadInput:
+        """What the detection would report: points 0.3–2.6 m ahead, in the robot frame."""
+        rng = np.random.default_rng(seed)
+        offsets = {"lineLeft": W, "lineMiddle": 0.0, "lineRight": -W, "laneRight": -W / 2, "laneLeft": W / 2}
+        out = {}
+        for name, off in offsets.items():
+            if name not in lines:
+                out[name] = LineInput()
+                continue
+            s = s_robot + np.arange(0.3, 2.6, 0.05)
+            pts = robot.to_local(self.point(s, off)) + rng.normal(0.0, noise, (s.size, 2)) if noise else \
+                robot.to_local(self.point(s, off))
+            out[name] = LineInput(True, pts)
+        return RoadInput(True, out, W, W)
+
+
+ROADS = {"straight": 0.0, "hairpin_left": 1 / 2.0, "wide_left": 1 / 5.0, "right": -1 / 2.5, "wide_right": -1 / 5.0}
+
+
+@pytest.mark.parametrize("name", list(ROADS))
+def test_goal_on_analytic_lane_centre(name: str) -> None:
+    road = AnalyticRoad(ROADS[name])
+    p = Params(max_extrapolation=100.0)  # GoalDist and GoalAngle alone (the cap has its own test)
+    s0 = 1.0
+    robot = road.lane_pose(s0)
+    finder = PoseFinder(p)
+    pred = finder.update_road(road.road(robot, s_robot=s0), robot, 0.0)
+    assert pred is not None
+    assert pred.method == ("line" if name == "straight" else "circle")
+    assert pred.sources == ("lineMiddle", "lineRight")
+    goal = finder.goal(robot, 0.1)
+    ex, ey, eyaw = road.expected_goal(s0, p)
+    assert (goal.x, goal.y) == pytest.approx((ex, ey), abs=1e-6)
+    assert math.remainder(goal.yaw - eyaw, 2 * math.pi) == pytest.approx(0.0, abs=1e-6)
+    assert road.lane_distance(goal.x, goal.y) < 1e-6
+
+
+@pytest.mark.parametrize("name", list(ROADS))
+def test_goal_with_noise_and_robot_off_centre(name: str) -> None:
+    """1 cm marking noise, the robot 0.1 m left of the lane centre and 0.1 rad off: the goal stays
+    on the lane centre within 5 cm (10 cm where the circle is extrapolated far beyond the view)."""
+    road = AnalyticRoad(ROADS[name])
+    p = Params(max_extrapolation=100.0)
+    s0 = 0.5
+    lane = road.lane_pose(s0)
+    robot = Pose2D(lane.x - 0.1 * math.sin(lane.yaw), lane.y + 0.1 * math.cos(lane.yaw), lane.yaw + 0.1)
+    finder = PoseFinder(p)
+    assert finder.update_road(road.road(robot, noise=0.01, seed=7, s_robot=s0), robot, 0.0) is not None
+    goal = finder.goal(robot, 0.0)
+    tol = 0.1 if abs(road.k) >= 0.4 else 0.05
+    assert road.lane_distance(goal.x, goal.y) < tol
+    ahead = math.hypot(goal.x - robot.x, goal.y - robot.y)
+    assert 0.5 * p.GoalDist < ahead <= p.GoalDist + 0.05
+
+
+@pytest.mark.parametrize("lines", [("lineMiddle",), ("lineRight",), ("laneRight",), ("lineLeft",),
+                                   ("lineLeft", "lineRight")])
+@pytest.mark.parametrize("name", ["straight", "hairpin_left", "right"])
+def test_fallback_sources_keep_the_lane(lines: tuple[str, ...], name: str) -> None:
+    road = AnalyticRoad(ROADS[name])
+    robot = road.lane_pose(0.0)
+    finder = PoseFinder(Params())
+    pred = finder.update_road(road.road(robot, lines=lines), robot, 0.0)
+    assert pred is not None
+    assert len(pred.sources) == 1
+    goal = finder.goal(robot, 0.0)
+    assert road.lane_distance(goal.x, goal.y) < 1e-6
+
+
+def test_lane_width_from_the_message_and_default() -> None:
+    road = AnalyticRoad(0.0)
+    robot = road.lane_pose(0.0)
+    msg = road.road(robot, lines=("lineMiddle",))
+    msg.lane_width_right = 0.8  # trusted: the lane centre is 0.4 m right of the middle line
+    g = PoseFinder(Params()).update_road(msg, robot, 0.0).paths[0].goal(0, 0, 4.0)
+    assert g.y == pytest.approx(-0.4)
+    msg.lane_width_right = 3.0  # implausible: the parameter's 0.9 m is used
+    g = PoseFinder(Params()).update_road(msg, robot, 0.0).paths[0].goal(0, 0, 4.0)
+    assert g.y == pytest.approx(-0.45)
+
+
+def test_degenerate_input_gives_no_goal_or_the_next_method() -> None:
+    p = Params()
+    robot = Pose2D(0.0, 0.0, 0.0)
+    two = {"lineMiddle": LineInput(True, np.array([[1.0, 0.0], [2.0, 0.0]])),
+           "lineRight": LineInput(True, np.array([[1.0, -0.9], [2.0, -0.9]]))}
+    assert predict(RoadInput(True, two, W, W), robot, 0.0, p) is None
+    assert predict(RoadInput(False, {}, 0, 0), robot, 0.0, p) is None
+    nan = {"lineMiddle": LineInput(True, np.array([[1.0, np.nan], [2.0, 0.0], [np.inf, 1.0]]))}
+    assert predict(RoadInput(True, nan, W, W), robot, 0.0, p) is None
+    x = np.linspace(0.3, 2.6, 10)
+    collinear = {"lineMiddle": LineInput(True, np.column_stack([x, 0.1 * x])),
+                 "lineRight": LineInput(True, np.column_stack([x, 0.1 * x - 0.9]))}
+    pred = predict(RoadInput(True, collinear, W, W), robot, 0.0, p)
+    assert pred is not None and pred.method == "line"
+    finder = PoseFinder(p)
+    finder.update_road(RoadInput(True, collinear, W, W), robot, 0.0)
+    g = finder.goal(robot, 0.0)
+    assert g is not None and g.finite()
+    # a vertical line (no x spread) has no OLS fit: nothing, never NaN
+    vertical = {"lineMiddle": LineInput(True, np.column_stack([np.ones(5), np.linspace(0, 1, 5)]))}
+    assert predict(RoadInput(True, vertical, W, W), robot, 0.0, p) is None
+
+
+def test_polynomial_used_when_points_are_missing() -> None:
+    line = LineInput(True, np.zeros((0, 2)), (-0.45, 0.0), 0.3, 2.5)
+    pred = predict(RoadInput(True, {"laneRight": line}, W, W), Pose2D(0, 0, 0), 0.0, Params())
+    assert pred is not None and pred.sources == ("laneRight",)
+    assert pred.paths[0].goal(0, 0, 4.0).y == pytest.approx(-0.45)
+
+
+def test_prediction_from_odometry_and_timeout() -> None:
+    """Fit at the start of the hairpin, drive 1.5 m on without detection: the goal is still on the
+    lane centre ahead; after prediction_timeout there is none."""
+    road = AnalyticRoad(1 / 2.0)
+    p = Params(prediction_timeout=2.0, max_extrapolation=100.0)
+    finder = PoseFinder(p)
+    start = road.lane_pose(0.0)
+    finder.update_road(road.road(start), start, 10.0)
+    s1 = 1.5 * 2.0 / 2.45  # 1.5 m along the lane centre, in middle-line arc length
+    moved = road.lane_pose(s1)
+    goal = finder.goal(moved, 11.5)
+    ex, ey, _ = road.expected_goal(s1, p)
+    assert (goal.x, goal.y) == pytest.approx((ex, ey), abs=1e-6)
+    assert finder.goal(moved, 12.01) is None
+    # an empty road does not refresh the prediction; an older one does not replace a newer one
+    finder.update_road(RoadInput(False, {}, 0, 0), moved, 11.9)
+    assert finder.goal(moved, 12.01) is None
+    finder.update_road(road.road(start), start, 9.0)
+    assert finder.prediction.stamp == 10.0
+
+
+def straight_road_grid(res: float = 0.05) -> Grid:
+    """Markings of the straight road (y = 0.9, 0, −0.9, the middle dashed) as occupied cells."""
+    h, w = 200, 300
+    data = np.zeros((h, w), dtype=np.int16)
+    origin = Pose2D(-5.0, -5.0, 0.0)
+    xs = (np.arange(w) + 0.5) * res + origin.x
+    for y, dashed in ((W, False), (0.0, True), (-W, False)):
+        row = int((y - origin.y) / res)
+        on = np.ones(w, bool) if not dashed else (np.mod(xs, 0.8) < 0.4)
+        data[row, on] = 100
+    return Grid(data, res, origin)
+
+
+def test_map_goal_first_then_circle_then_line() -> None:
+    road = AnalyticRoad(0.0)
+    robot = road.lane_pose(0.0)
+    p = Params()
+    finder = PoseFinder(p)
+    finder.update_road(road.road(robot), robot, 0.0)
+    assert finder.goal(robot, 0.0, Pose2D(0, 0, 0)).method == "line"  # no map yet
+    finder.update_map(straight_road_grid(), 0.0)
+    goal = finder.goal(robot, 0.0, Pose2D(0, 0, 0))
+    assert goal.method == "map"
+    assert road.lane_distance(goal.x, goal.y) < 0.1
+    assert math.hypot(goal.x - robot.x, goal.y - robot.y) == pytest.approx(p.GoalDist, abs=0.3)
+    assert finder.goal(robot, 0.0, None).method == "line"  # no map -> odom transform
+    assert finder.goal(robot, 20.0, Pose2D(0, 0, 0)) is None  # map and prediction stale
+    finder.params.use_map = False
+    assert finder.goal(robot, 0.0, Pose2D(0, 0, 0)).method == "line"
+
+
+def test_goal_capped_beyond_the_detected_range() -> None:
+    """Points reach 2.55 m ahead: the goal lies max_extrapolation beyond, then stays there while
+    the robot drives on without detection, and never comes closer than min_goal_dist."""
+    road = AnalyticRoad(0.0)
+    p = Params(max_extrapolation=1.0, min_goal_dist=1.0)
+    finder = PoseFinder(p)
+    robot = road.lane_pose(0.0)
+    finder.update_road(road.road(robot), robot, 0.0)
+    assert finder.goal(robot, 0.0).x == pytest.approx(2.55 + 1.0)
+    assert finder.goal(road.lane_pose(1.0), 0.5).x == pytest.approx(2.55 + 1.0)
+    assert finder.goal(road.lane_pose(3.0), 1.0).x == pytest.approx(3.0 + 1.0)
+
+
+def test_goal_cap_on_a_curve() -> None:
+    """Wide left curve (middle line r 5 m): the farthest points at 2.55 m of middle-line arc, the
+    goal 1 m of lane-centre arc beyond them."""
+    road = AnalyticRoad(1 / 5.0)
+    p = Params(max_extrapolation=1.0)
+    finder = PoseFinder(p)
+    robot = road.lane_pose(0.0)
+    finder.update_road(road.road(robot), robot, 0.0)
+    goal = finder.goal(robot, 0.0)
+    r_lane = 5.0 + W / 2
+    angle = 2.55 / 5.0 + 1.0 / r_lane
+    assert (goal.x, goal.y) == pytest.approx((r_lane * math.sin(angle), 5.0 - r_lane * math.cos(angle)), abs=1e-6)

@@ -1,0 +1,1 @@
+"""Lane-marking detection: camera image -> marking pixels -> ground points -> tracked road model."""
