@@ -64,7 +64,13 @@ global_costmap:
   height: 9.0
   resolution: 0.05
   track_unknown_space: true
-  robot_radius: 0.1
+  # Smaller than the robot (0.2245 m, thesis §5.6) so that a slightly misplaced obstacle never
+  # swallows the robot's own cell, but not so small that the 0.3 m gap between a lane-centred
+  # obstacle and the border marking looks passable: with 0.1 the plan squeezed through that gap
+  # on the right, the TEB could not follow it (min_obstacle_dist) and the robot stopped in front
+  # of the obstacle. 0.15 closes gaps narrower than 0.3 m; the inflation makes anything narrower
+  # than the robot expensive, so the plan overtakes on the left lane.
+  robot_radius: 0.15
   plugins:
     - {name: dynamic_layer, type: "dynamic_cost_layer::DynamicCostLayer"}
     - {name: obstacle_layer, type: "carolo_costmap::ObstacleLayer"}
@@ -76,7 +82,7 @@ global_costmap:
            obstacle_range: 3.5, raytrace_range: 4.5, min_obstacle_height: -1.0, max_obstacle_height: 2.0}
     road: {topic: NavPointData, data_type: PointCloud2, marking: true, clearing: false,
            obstacle_range: 4.5, min_obstacle_height: -1.0, max_obstacle_height: 2.0}
-  inflation_layer: {inflation_radius: 0.05, cost_scaling_factor: 10.0}
+  inflation_layer: {inflation_radius: 0.35, cost_scaling_factor: 5.0}
 
 local_costmap:
   global_frame: odom
