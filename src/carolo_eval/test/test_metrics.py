@@ -267,3 +267,16 @@ def test_stops_at_the_sample_completing_the_target_laps(default: Scenario) -> No
     assert ev.stopped and r["laps_completed"] == 1
     assert r["duration_s"] == pytest.approx(r["lap_times_s"][0], abs=1e-6)
     assert r["progress_m"] == pytest.approx(default.track.length, abs=SPEED / RATE)
+
+
+def test_stop_drops_events_stamped_after_the_last_truth_sample(default: Scenario) -> None:
+    """An online run freezes at its last truth sample; an offline run over the same window must count
+    the same real-time-factor reports (a report stamped later may arrive before the freeze)."""
+    ev = ScenarioEvaluator(default)
+    t_last = drive(ev, default, lambda s: 0.0, laps=0.2)
+    ev.add_stats(t_last - 1.0, 4.0)
+    ev.add_stats(t_last + 0.5, 8.0)
+    ev.stop()
+    r = ev.result()
+    assert r["rtf_reports"] == 1
+    assert r["real_time_factor"] == pytest.approx(4.0)

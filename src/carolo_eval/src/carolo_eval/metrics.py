@@ -188,6 +188,11 @@ class ScenarioEvaluator:
         if self.started:
             self.window = Window(self.window.start if math.isfinite(self.window.start) else self.t_first,
                                  self.t_last)
+            # events stamped after the last truth sample arrived before the freeze: an offline
+            # evaluation over the same window must see exactly the same ones
+            for events in (self.contacts, self.road_flags, self.rtf_reports, self.rate_miss_logs,
+                           self.miss_counter):
+                events[:] = [e for e in events if self.window.contains(e[0])]
         self.stopped = True
 
     # -- state ------------------------------------------------------------------------------
