@@ -64,13 +64,14 @@ global_costmap:
   height: 9.0
   resolution: 0.05
   track_unknown_space: true
-  # Smaller than the robot (0.2245 m, thesis §5.6) so that a slightly misplaced obstacle never
-  # swallows the robot's own cell, but not so small that the 0.3 m gap between a lane-centred
-  # obstacle and the border marking looks passable: with 0.1 the plan squeezed through that gap
-  # on the right, the TEB could not follow it (min_obstacle_dist) and the robot stopped in front
-  # of the obstacle. 0.15 closes gaps narrower than 0.3 m; the inflation makes anything narrower
-  # than the robot expensive, so the plan overtakes on the left lane.
-  robot_radius: 0.15
+  # The thesis (§5.6) set 0.1, smaller than the robot (0.2245 m), so that jittering markings never
+  # swallow the robot's own cell. With 0.1 the plan squeezed through the 0.3 m gap between a
+  # lane-centred obstacle and the border marking; the TEB, keeping min_obstacle_dist, could not
+  # follow it and the robot stopped in front of the obstacle. 0.15 fixed that but an obstacle 0.12 m
+  # off-centre (a 0.42 m gap) still made the robot swerve late and leave the road; 0.22 closed every
+  # gap but also the detected lane in the hairpin (the robot stalled there). 0.18 plus the inflation
+  # below (a near-lethal cost across any gap narrower than the robot) overtakes on the left in all.
+  robot_radius: 0.18
   plugins:
     - {name: dynamic_layer, type: "dynamic_cost_layer::DynamicCostLayer"}
     - {name: obstacle_layer, type: "carolo_costmap::ObstacleLayer"}
@@ -82,7 +83,7 @@ global_costmap:
            obstacle_range: 3.5, raytrace_range: 4.5, min_obstacle_height: -1.0, max_obstacle_height: 2.0}
     road: {topic: NavPointData, data_type: PointCloud2, marking: true, clearing: false,
            obstacle_range: 4.5, min_obstacle_height: -1.0, max_obstacle_height: 2.0}
-  inflation_layer: {inflation_radius: 0.35, cost_scaling_factor: 5.0}
+  inflation_layer: {inflation_radius: 0.4, cost_scaling_factor: 5.0}
 
 local_costmap:
   global_frame: odom

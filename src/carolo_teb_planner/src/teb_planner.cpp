@@ -538,15 +538,22 @@ BandIssue TebPlanner::check(const TimedElasticBand& band, const Velocity& start_
   };
   if (band.size() < 2) return BandIssue::kTooShort;
   const size_t k = std::min<size_t>(band.size(), static_cast<size_t>(c.feasibility_check_no_poses) + 1);
-  // Loops: rotation beyond what the net heading change needs, or the band crossing itself.
-  double total_turn = 0.0;
+  // Loops: the heading, unwrapped along the band, sweeping through more than the net heading change
+  // needs (a loop sweeps 2 pi for a net 0), or the band crossing itself. The sweep is the range of the
+  // unwrapped heading, not the sum of |turn|: that sum also adds up the optimiser's heading jitter
+  // of a few hundredths of a radian per pose, which alone reached pi on ordinary 20-pose bands and
+  // rejected drivable bands at random.
+  double heading = band.poses.front()[2], lowest = heading, highest = heading;
   for (size_t i = 0; i + 1 < band.size(); ++i) {
-    const double turn = std::abs(wrap(band.poses[i + 1][2] - band.poses[i][2]));
-    total_turn += turn;
-    if (i + 1 < k && turn > 0.5 * M_PI) return fail(BandIssue::kLoop, "turn on the spot", i, turn);
+    const double turn = wrap(band.poses[i + 1][2] - band.poses[i][2]);
+    heading += turn;
+    lowest = std::min(lowest, heading);
+    highest = std::max(highest, heading);
+    if (i + 1 < k && std::abs(turn) > 0.5 * M_PI) return fail(BandIssue::kLoop, "turn on the spot", i, std::abs(turn));
   }
   const double net = std::abs(wrap(band.poses.back()[2] - band.poses.front()[2]));
-  if (total_turn - net > c.max_extra_turn) return fail(BandIssue::kLoop, "extra rotation", 0, total_turn - net);
+  const double extra_turn = (highest - lowest) - net;
+  if (extra_turn > c.max_extra_turn) return fail(BandIssue::kLoop, "extra rotation", 0, extra_turn);
   // Crossings of segments of at least 2 cm (a standing band jitters in sub-centimetre steps).
   auto counts = [&](size_t i) { return segmentLength(band.poses[i], band.poses[i + 1]) > 0.02; };
   for (size_t i = 0; i + 1 < band.size(); ++i)

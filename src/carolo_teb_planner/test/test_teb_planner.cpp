@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "carolo_teb_planner/teb_planner.h"
@@ -321,6 +322,41 @@ TEST(TebPlanner, FeasibilityCheckRejectsLoopsAndAcceptsAStraightBand) {
   fast.poses[1][0] = 0.5;
   fast.poses[2][0] = 0.7;
   EXPECT_EQ(planner.check(fast, {0.6, 0}, false, nullptr), BandIssue::kLimits);
+}
+
+// Regression: the extra-rotation guard summed |turn| over the band, so the optimiser's heading
+// jitter (hundredths of a radian per pose) alone exceeded max_extra_turn on long straight bands.
+TEST(TebPlanner, FeasibilityCheckIgnoresHeadingJitterButNotABackAndForthSweep) {
+  TebConfig c = thesisConfig();
+  TebPlanner planner(c);
+  const double jitter = 0.03;
+  TimedElasticBand jittery;
+  for (int i = 0; i < 61; ++i) jittery.poses.push_back({0.1 * i, 0.0, (i % 2 ? jitter : -jitter)});
+  jittery.dts.assign(jittery.poses.size() - 1, 0.3);
+  // Reference: the summed |turn| (2 * jitter per segment) is beyond the limit, the sweep is 2 * jitter.
+  ASSERT_GT(2 * jitter * 60, c.max_extra_turn);
+  EXPECT_EQ(planner.check(jittery, {0.33, 0}, false, nullptr), BandIssue::kNone);
+  // An overtaking S (out by 0.8 m and back, headings up to +-0.5 rad) with the same jitter on top.
+  TimedElasticBand overtake;
+  for (int i = 0; i < 41; ++i) {
+    const double x = 0.1 * i, phase = 2 * M_PI * x / 4.0;
+    const double y = 0.4 * (1 - std::cos(phase));
+    const double slope = std::atan(0.4 * std::sin(phase) * 2 * M_PI / 4.0);
+    overtake.poses.push_back({x, y, slope + (i % 2 ? jitter : -jitter)});
+  }
+  overtake.dts.assign(overtake.poses.size() - 1, 0.5);  // 0.2 m/s: within the thesis's 0.3 rad/s
+  std::string why;
+  EXPECT_EQ(planner.check(overtake, {0.2, 0}, false, nullptr, &why), BandIssue::kNone) << why;
+  // Turning round beyond a U-turn (1.2 pi) and back is a loop: the sweep is 1.2 pi, the net 0.
+  TimedElasticBand sweep;
+  for (int i = 0; i <= 24; ++i) {
+    const double a = 1.2 * M_PI * (i <= 12 ? i : 24 - i) / 12;
+    sweep.poses.push_back({0.3 * std::sin(a) + 0.02 * i, 0.3 * (1 - std::cos(a)), a + (i % 2 ? jitter : -jitter)});
+  }
+  sweep.dts.assign(sweep.poses.size() - 1, 0.3);
+  std::string detail;
+  EXPECT_EQ(planner.check(sweep, {0.0, 0}, false, nullptr, &detail), BandIssue::kLoop) << detail;
+  EXPECT_EQ(detail.rfind("extra rotation", 0), 0u) << detail;
 }
 
 TEST(TebPlanner, OscillationDetectorTriggersOnAlternatingTurns) {
