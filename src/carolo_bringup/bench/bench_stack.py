@@ -25,7 +25,7 @@ from rosgraph_msgs.msg import Log
 
 SIM_SECONDS = 30.0
 WARMUP = 8.0
-TARGETS = [1.0, 1.5, 2.0, 3.0, 0.0]  # 0 = as fast as possible
+TARGETS = [1.5, 2.0, 3.0, 0.0]  # 0 = as fast as possible
 TICKS = os.sysconf("SC_CLK_TCK")
 
 
