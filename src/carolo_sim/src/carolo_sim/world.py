@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pybullet as pb
 from carolo_sim.config import RobotConfig
-from carolo_sim.geometry import matrix_to_quat, planar, quat_to_matrix, quat_to_yaw, transform
+from carolo_sim.geometry import matrix_to_quat, planar, transform
 from carolo_sim.lidar import LidarModel
 from carolo_sim.track import Obstacle, Scenario
 from pybullet_utils.bullet_client import BulletClient
@@ -98,7 +98,7 @@ class SimWorld:
         self.bc.setGravity(0, 0, -9.81)
         self.bc.setTimeStep(dt)
         self.bc.setPhysicsEngineParameter(numSolverIterations=30)
-        self.ground = self._make_ground(self.bc)
+        self._make_ground(self.bc)
         self.boxes = [Box.from_obstacle(o, f"obstacle_{i}") for i, o in enumerate(scenario.obstacles)]
         self.boxes += list(extra_boxes or [])
         self.box_ids: dict[int, str] = {}
@@ -317,10 +317,3 @@ class SimWorld:
         self.bc.disconnect()
         self.ray_bc.disconnect()
 
-
-def true_yaw(q: tuple[float, float, float, float]) -> float:
-    return quat_to_yaw(q)
-
-
-def rotation(q: tuple[float, float, float, float]) -> np.ndarray:
-    return quat_to_matrix(q)
