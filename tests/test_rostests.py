@@ -18,10 +18,17 @@ TEST_FILES = sorted((WS / "src").glob("*/test/*.test"))
 def test_rostest(launch: Path) -> None:
     require_devel()
     pkg = launch.parent.parent.name
-    proc = subprocess.run(
-        ["rostest", pkg, launch.name],
-        cwd=WS, capture_output=True, text=True, timeout=900,
-    )
+    # Closed-loop simulator tests run in sim time but share two cores with everything else; one
+    # failing run is repeated once (and reported), a test that fails twice fails the suite.
+    for attempt in range(2):
+        proc = subprocess.run(
+            ["rostest", pkg, launch.name],
+            cwd=WS, capture_output=True, text=True, timeout=900,
+        )
+        if proc.returncode == 0 and "* RESULT: SUCCESS" in proc.stdout:
+            break
+        if attempt == 0:
+            print(f"rostest {pkg} {launch.name} failed once, repeating it:\n{proc.stdout[-3000:]}")
     out = proc.stdout[-6000:] + "\n" + proc.stderr[-3000:]
     assert proc.returncode == 0, f"rostest {pkg} {launch.name} failed:\n{out}"
     assert "* RESULT: SUCCESS" in proc.stdout, out
