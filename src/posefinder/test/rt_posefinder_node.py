@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The PoseFinder node sends goals at its rate on the right-lane centre GoalDist ahead, follows a
-run-time GoalDist change, keeps predicting from odometry when the road stops and then cancels."""
+run-time GoalDist change, keeps predicting from odometry when the road stops, then cancels once,
+and sends goals at its rate again as soon as the road returns."""
 from __future__ import annotations
 
 import math
@@ -120,6 +121,17 @@ class PoseFinderNodeTest(unittest.TestCase):
         n = len(self.goals)
         time.sleep(1.5)  # no goal may come while there is no road (a bounded wait for absence)
         self.assertEqual(len(self.goals), n)
+        self.assertEqual(len(self.cancels), 1, "the goal is cancelled once per detection loss")
+        # the road returns: goals again at the rate, on the lane centre
+        self.publish_road = True
+        t_back = rospy.get_time()
+        goals = self.wait_goals(n + 4, 10.0)
+        resumed = goals[n:n + 4]
+        self.assertLess(resumed[0][0] - t_back, 1.0)  # the next tick after the first road (0.5 s + 0.1 s)
+        self.check_ahead(resumed, 2.5)
+        gaps = [b[0] - a[0] for a, b in zip(resumed[:-1], resumed[1:], strict=True)]
+        self.assertAlmostEqual(sum(gaps) / len(gaps), 0.5, delta=0.1)  # rate 2 Hz again
+        self.assertEqual(len(self.cancels), 1, "no cancel while the road is seen")
 
 
 if __name__ == "__main__":

@@ -245,3 +245,129 @@ def test_goal_cap_on_a_curve() -> None:
     r_lane = 5.0 + W / 2
     angle = 2.55 / 5.0 + 1.0 / r_lane
     assert (goal.x, goal.y) == pytest.approx((r_lane * math.sin(angle), 5.0 - r_lane * math.cos(angle)), abs=1e-6)
+
+
+# --- detection loss: cancel once, resume with the next fit -------------------------------------
+
+SPEED = 0.5       # m/s of the robot along the right-lane centre
+FIT_PERIOD = 0.1  # s between road messages (the camera)
+LATENCY = 0.05    # s a road message's stamp is older than its arrival
+TICK = 0.5        # s between goal ticks (rate 2 Hz)
+
+
+def lane_arc(road: AnalyticRoad, t: float) -> float:
+    """Middle-line arc length of the robot driving the lane centre at SPEED for t seconds."""
+    r_lane = math.inf if road.k == 0.0 else abs(1.0 / road.k) + math.copysign(W / 2, road.k)
+    return SPEED * t if road.k == 0.0 else SPEED * t * abs(1.0 / road.k) / r_lane
+
+
+def drive(finder: PoseFinder, road: AnalyticRoad, t_end: float, seen, dark_msgs: bool = False):
+    """Road messages every FIT_PERIOD while seen(stamp), goal ticks every TICK (offset by a
+    quarter period), in time order; the robot drives the lane centre throughout (the worst case
+    for the prediction from odometry). Returns [(now, robot, decision, last fit stamp)]."""
+    events = [(k * FIT_PERIOD, "road") for k in range(1, int(t_end / FIT_PERIOD) + 1)]
+    events += [(TICK / 4 + j * TICK, "tick") for j in range(int(t_end / TICK))]
+    out, last_fit = [], None
+    for now, kind in sorted(events):
+        if kind == "road":
+            stamp = now - LATENCY
+            fit_pose = road.lane_pose(lane_arc(road, stamp))
+            if seen(stamp):
+                assert finder.update_road(road.road(fit_pose, s_robot=lane_arc(road, stamp)), fit_pose, stamp)
+                last_fit = stamp
+            elif dark_msgs:  # the detection keeps publishing, with nothing found
+                finder.update_road(RoadInput(False, {}, 0.0, 0.0), fit_pose, stamp)
+        else:
+            robot = road.lane_pose(lane_arc(road, now))
+            out.append((now, robot, finder.step(robot, now), last_fit))
+    return out
+
+
+@pytest.mark.parametrize("dark_msgs", [False, True], ids=["road_silent", "road_not_found"])
+@pytest.mark.parametrize("name", ["straight", "hairpin_left", "wide_right"])
+def test_cancel_once_on_detection_loss_then_resume(name: str, dark_msgs: bool) -> None:
+    """Detection 0–5 s, lost 5–11 s (longer than prediction_timeout 3 s), back from 11 s: goals
+    on the lane centre while a fit is at most prediction_timeout old (also predicted from
+    odometry), then exactly one cancel and no goal, then goals on the lane again from the first
+    tick after the first new fit, at every tick."""
+    road = AnalyticRoad(ROADS[name])
+    p = Params(prediction_timeout=3.0)
+    finder = PoseFinder(p)
+    ticks = drive(finder, road, 16.0, lambda s: not 5.0 <= s < 11.0, dark_msgs)
+    cancels = [now for now, _, d, _ in ticks if d.cancel]
+    assert len(cancels) == 1
+    for now, robot, d, last_fit in ticks:
+        expect_goal = last_fit is not None and now - last_fit <= p.prediction_timeout
+        assert (d.goal is not None) == expect_goal, f"t={now}"
+        if d.goal is None:
+            continue
+        assert d.goal.finite()
+        assert road.lane_distance(d.goal.x, d.goal.y) < 1e-6
+        ahead = math.hypot(d.goal.x - robot.x, d.goal.y - robot.y)
+        assert p.min_goal_dist - 1e-6 <= ahead <= p.GoalDist + 1e-6
+    # the cancel comes at the first tick after the last fit before the loss timed out
+    last_before = max(s for _, _, _, s in ticks if s is not None and s < 5.0)
+    first_none = min(now for now, _, d, _ in ticks if d.goal is None)
+    assert cancels[0] == first_none
+    assert first_none - last_before == pytest.approx(p.prediction_timeout, abs=TICK)
+    cancelled = next(d for _, _, d, _ in ticks if d.cancel)
+    assert "prediction_timeout" in cancelled.reason
+    assert ("not found" in cancelled.reason) == dark_msgs
+    # resumption: the first goal after the cancel is flagged, at most one tick after the first new fit
+    after = [(now, d) for now, _, d, _ in ticks if now > cancels[0] and d.goal is not None]
+    assert after and after[0][1].resumed
+    assert after[0][0] - 11.0 <= TICK + LATENCY + FIT_PERIOD
+    assert all(d.goal is not None for now, _, d, _ in ticks if now >= after[0][0])
+    assert [d.resumed for _, _, d, _ in ticks if d.goal is not None].count(True) == 2  # start, resumption
+
+
+def test_repeated_losses_cancel_once_each() -> None:
+    road = AnalyticRoad(ROADS["wide_left"])
+    finder = PoseFinder(Params(prediction_timeout=1.0))
+    ticks = drive(finder, road, 20.0, lambda s: not (3.0 <= s < 6.0 or 10.0 <= s < 15.0))
+    cancels = [now for now, _, d, _ in ticks if d.cancel]
+    assert len(cancels) == 2
+    assert 4.0 < cancels[0] < 4.6 and 11.0 < cancels[1] < 11.6
+    assert ticks[-1][2].goal is not None
+
+
+def test_no_robot_pose_holds_then_cancels() -> None:
+    """Without the robot's pose no goal; the navigator keeps its last one while the fit is fresh,
+    then one cancel. A NaN pose counts as none (never a NaN goal)."""
+    road = AnalyticRoad(0.0)
+    finder = PoseFinder(Params(prediction_timeout=2.0))
+    robot = road.lane_pose(0.0)
+    finder.update_road(road.road(robot), robot, 0.0)
+    assert finder.step(robot, 0.5).goal is not None
+    for pose in (None, Pose2D(math.nan, 0.0, 0.0)):
+        d = finder.step(pose, 1.0)
+        assert d.goal is None and not d.cancel and "robot pose" in d.reason
+    d = finder.step(None, 2.5)
+    assert d.goal is None and d.cancel
+    assert not finder.step(None, 3.0).cancel
+    finder.update_road(road.road(robot), robot, 3.0)
+    d = finder.step(robot, 3.5)
+    assert d.goal is not None and d.resumed and road.lane_distance(d.goal.x, d.goal.y) < 1e-6
+
+
+def test_never_engaged_never_cancels() -> None:
+    finder = PoseFinder(Params())
+    for now in (0.0, 5.0, 10.0):
+        d = finder.step(Pose2D(0.0, 0.0, 0.0), now)
+        assert d.goal is None and not d.cancel and "no road message yet" in d.reason
+
+
+def test_clock_jumping_back_does_not_freeze_the_prediction() -> None:
+    """A simulation restarted at t = 0 after 100 s on a hairpin, now on a straight: the old
+    prediction (stamped in the future) is dropped at the next tick and the new fits are used;
+    no goal after the restart lies off the straight's lane."""
+    hairpin, straight = AnalyticRoad(ROADS["hairpin_left"]), AnalyticRoad(0.0)
+    finder = PoseFinder(Params())
+    before = hairpin.lane_pose(1.0)
+    finder.update_road(hairpin.road(before, s_robot=1.0), before, 100.0)
+    assert finder.step(before, 100.2).goal is not None
+    ticks = drive(finder, straight, 3.0, lambda s: True)
+    goals = [(now, d.goal) for now, _, d, _ in ticks if d.goal is not None]
+    assert goals and goals[0][0] <= 2 * TICK
+    assert all(straight.lane_distance(g.x, g.y) < 1e-6 for _, g in goals)
+    assert finder.prediction.stamp < 3.0

@@ -3,7 +3,10 @@ odom frame (circle or line fit) → a goal ahead of the robot, with the map goal
 
 Frames: road lines arrive in the robot frame (base_footprint) of their stamp; the node gives the
 odom pose of that stamp, so the prediction is kept in odom and stays valid while the robot moves
-(prediction from odometry) until `prediction_timeout` has passed without a new fit."""
+(prediction from odometry) until `prediction_timeout` has passed without a new fit.
+
+`PoseFinder.step` is one tick of the node's goal timer: it says whether to send a goal, to cancel
+the navigator's goal (once per detection loss) or to do nothing; goals resume with the next fit."""
 from __future__ import annotations
 
 import math
@@ -99,6 +102,22 @@ class Goal:
 
     def finite(self) -> bool:
         return all(math.isfinite(v) for v in (self.x, self.y, self.yaw))
+
+
+@dataclass(frozen=True)
+class Decision:
+    """What the node does at one tick of the goal timer."""
+
+    goal: Goal | None    # send this goal to the navigator (None: send nothing)
+    cancel: bool = False  # cancel the navigator's goal (the first goal-less tick after goals were issued)
+    resumed: bool = False  # the first goal after the start or after a cancel
+    reason: str = ""      # why there is no goal
+
+
+def fresh(stamp: float, now: float, timeout: float) -> bool:
+    """`stamp` is at most `timeout` old at `now`. A stamp more than `timeout` in the future means
+    the clock jumped back (a restarted simulation, a looping bag): not fresh either."""
+    return abs(now - stamp) <= timeout
 
 
 def plausible_width(width: float, default: float) -> float:
@@ -205,7 +224,8 @@ def goal_from_prediction(pred: Prediction, robot: Pose2D, p: Params) -> Goal | N
 
 
 class PoseFinder:
-    """Holds the latest prediction and map; `goal` picks map → circle → line."""
+    """Holds the latest prediction and map; `goal` picks map → circle → line; `step` decides per
+    timer tick between sending a goal, cancelling the navigator's goal and doing nothing."""
 
     def __init__(self, params: Params | None = None) -> None:
         self.params = params or Params()
@@ -213,10 +233,13 @@ class PoseFinder:
         self.grid: Grid | None = None
         self.grid_stamp = -math.inf
         self.last_road_result = "none"
+        self.last_road_stamp: float | None = None
+        self.engaged = False  # goals were issued since the start or the last cancel
 
     def update_road(self, road: RoadInput, fit_pose: Pose2D, stamp: float) -> Prediction | None:
         pred = predict(road, fit_pose, stamp, self.params)
         self.last_road_result = pred.method if pred else ("not found" if not road.found else "no usable line")
+        self.last_road_stamp = stamp
         if pred is not None and (self.prediction is None or stamp >= self.prediction.stamp):
             self.prediction = pred
         return pred
@@ -225,7 +248,52 @@ class PoseFinder:
         self.grid, self.grid_stamp = grid, stamp
 
     def prediction_valid(self, now: float) -> bool:
-        return self.prediction is not None and now - self.prediction.stamp <= self.params.prediction_timeout
+        return self.prediction is not None and fresh(self.prediction.stamp, now, self.params.prediction_timeout)
+
+    def step(self, robot: Pose2D | None, now: float, odom_to_map: Pose2D | None = None) -> Decision:
+        """One tick of the goal timer at `now`, the robot's odom pose `robot` (None or NaN: unknown).
+
+        A goal whenever one can be computed (a fit younger than `prediction_timeout`, or the map);
+        the first tick without one after goals were issued cancels the navigator's goal, the
+        following ones do nothing, and the next fit resumes the goals. Without a robot pose no
+        goal is sent; the navigator keeps its last one while the fit is fresh, then the cancel."""
+        self._forget_future(now)
+        if robot is not None and not all(math.isfinite(v) for v in (robot.x, robot.y, robot.yaw)):
+            robot = None
+        goal = self.goal(robot, now, odom_to_map) if robot is not None else None
+        if goal is not None:
+            resumed = not self.engaged
+            self.engaged = True
+            return Decision(goal, resumed=resumed)
+        if robot is None:
+            reason = "no robot pose (odometry)"
+            if self.prediction_valid(now):
+                return Decision(None, reason=reason)
+        elif self.prediction_valid(now):
+            reason = "no finite goal from the road fit"
+        else:
+            reason = self._no_fit_reason(now)
+        return Decision(None, cancel=self.disengage(), reason=reason)
+
+    def disengage(self) -> bool:
+        """Forget that goals were issued; True if they were (the navigator's goal is to be cancelled)."""
+        cancel, self.engaged = self.engaged, False
+        return cancel
+
+    def _no_fit_reason(self, now: float) -> str:
+        timeout = self.params.prediction_timeout
+        if self.last_road_stamp is None:
+            return f"no road fit within prediction_timeout {timeout:.1f} s (no road message yet)"
+        return (f"no road fit within prediction_timeout {timeout:.1f} s (last road message "
+                f"{now - self.last_road_stamp:.1f} s ago: {self.last_road_result})")
+
+    def _forget_future(self, now: float) -> None:
+        """After the clock jumped back, a prediction or map stamped in the future would block
+        every newer fit (and a newer map) until the clock caught up: drop them."""
+        if self.prediction is not None and self.prediction.stamp - now > self.params.prediction_timeout:
+            self.prediction = None
+        if self.grid is not None and self.grid_stamp - now > self.params.map_timeout:
+            self.grid, self.grid_stamp = None, -math.inf
 
     def goal(self, robot: Pose2D, now: float, odom_to_map: Pose2D | None = None) -> Goal | None:
         """The goal in odom for the robot's odom pose at `now`; `odom_to_map` is the pose of the
@@ -239,7 +307,7 @@ class PoseFinder:
 
     def _map_goal(self, robot: Pose2D, now: float, odom_to_map: Pose2D | None, fitted: Goal | None) -> Goal | None:
         p = self.params
-        if not p.use_map or self.grid is None or odom_to_map is None or now - self.grid_stamp > p.map_timeout:
+        if not p.use_map or self.grid is None or odom_to_map is None or not fresh(self.grid_stamp, now, p.map_timeout):
             return None
         robot_map = odom_to_map.compose(robot)
         found = map_goal(self.grid, robot_map, p.GoalDist, p.MapCostThresh, p.map_fov, p.reductionradius)

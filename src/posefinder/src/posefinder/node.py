@@ -71,7 +71,6 @@ class PoseFinderNode:
         self.tf_timeout = float(rospy.get_param("~tf_timeout", 0.1))
         self.lock = threading.Lock()
         self.finder = PoseFinder(Params())
-        self.active = False
         self.tf_buffer = tf2_ros.Buffer(rospy.Duration(10.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         self.client = actionlib.SimpleActionClient(rospy.get_param("~action", "move_base"), MoveBaseAction)
@@ -93,7 +92,8 @@ class PoseFinderNode:
         if rate != self.timer_rate:
             if self.timer is not None:
                 self.timer.shutdown()
-            self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_timer)
+            # reset: a clock jumping back (restarted simulation) must not end the timer thread
+            self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_timer, reset=True)
             self.timer_rate = rate
         return config
 
@@ -126,30 +126,36 @@ class PoseFinderNode:
             self.finder.update_map(grid, msg.header.stamp.to_sec())
 
     def on_timer(self, _event) -> None:
+        try:
+            self.tick()
+        except Exception as e:  # an exception would end the timer thread: never a goal (or a cancel) again
+            rospy.logerr_throttle(WARN_PERIOD, f"posefinder: goal tick failed: {e!r}; cancelling the goal")
+            with self.lock:
+                cancel = self.finder.disengage()
+            if cancel:
+                self.client.cancel_all_goals()
+
+    def tick(self) -> None:
+        """The decision is the core's (`PoseFinder.step`); here it is carried out."""
         now = rospy.Time.now()
         robot = self.lookup(self.goal_frame, self.base_frame, rospy.Time(0))
-        if robot is None:
-            return
         odom_to_map = None
-        if self.finder.grid is not None:
+        if robot is not None and self.finder.grid is not None:
             odom_to_map = self.lookup(self.map_frame, self.goal_frame, rospy.Time(0))
         with self.lock:
-            goal = self.finder.goal(robot, now.to_sec(), odom_to_map)
+            decision = self.finder.step(robot, now.to_sec(), odom_to_map)
             prediction = self.finder.prediction if self.finder.prediction_valid(now.to_sec()) else None
-        if goal is None:
-            self.stop(now)
+        if decision.cancel:
+            rospy.logwarn(f"posefinder: {decision.reason}; cancelling the goal")
+            self.client.cancel_all_goals()
+        if decision.goal is None:
+            self.method_pub.publish(String("none"))
             return
-        self.send(goal, now)
+        if decision.resumed:
+            rospy.loginfo(f"posefinder: sending goals ({decision.goal.method})")
+        self.send(decision.goal, now)
         if prediction is not None and self.path_pub.get_num_connections():
             self.publish_prediction(prediction.paths[0], robot, now)
-
-    def stop(self, now: rospy.Time) -> None:
-        if self.active:
-            rospy.logwarn(f"posefinder: no road prediction for {self.finder.params.prediction_timeout:.1f} s; "
-                          "cancelling the goal")
-            self.client.cancel_all_goals()
-            self.active = False
-        self.method_pub.publish(String("none"))
 
     def send(self, goal: Goal, now: rospy.Time) -> None:
         target = MoveBaseGoal()
@@ -162,7 +168,6 @@ class PoseFinderNode:
             rospy.logwarn_throttle(WARN_PERIOD, "posefinder: move_base action server not available yet")
         else:
             self.client.send_goal(target)
-            self.active = True
         self.goal_pub.publish(target.target_pose)
         self.method_pub.publish(String(goal.method))
 
