@@ -38,6 +38,7 @@ add_library(carolo_costmap
   src/observation_buffer.cpp
   src/costmap_2d_publisher.cpp
   src/costmap_2d_ros.cpp
+  src/costmap_snapshot.cpp
 )
 target_link_libraries(carolo_costmap ${catkin_LIBRARIES} pluginlib::pluginlib)
 add_dependencies(carolo_costmap ${catkin_EXPORTED_TARGETS})
@@ -61,6 +62,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_costmap_core carolo_costmap ${catkin_LIBRARIES})
   catkin_add_gtest(test_costmap_layers test/test_costmap_layers.cpp)
   target_link_libraries(test_costmap_layers carolo_costmap carolo_costmap_layers ${catkin_LIBRARIES})
+  catkin_add_gtest(test_costmap_snapshot test/test_costmap_snapshot.cpp)
+  target_link_libraries(test_costmap_snapshot carolo_costmap ${catkin_LIBRARIES})
   find_package(rostest REQUIRED)
   add_rostest(test/costmap_node.test)
   add_rostest(test/costmap_node_bad_params.test)

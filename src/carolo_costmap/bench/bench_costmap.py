@@ -7,49 +7,30 @@ radii: the thesis' 0.05 m and costmap_2d's default 0.55 m. Goal <= 2 ms per upda
 """
 from __future__ import annotations
 
-import json
-import os
-import subprocess
 import sys
 
-from carolo_bringup.bench_util import cpu_model, workspace_root
-from catkin.find_in_workspaces import find_in_workspaces
+from carolo_bringup.bench_util import run_cpp_bench
 
 GOAL_MS = 2.0
 ITERATIONS = 500
 
 
 def main() -> None:
-    found = find_in_workspaces(["libexec"], project="carolo_costmap", path="bench_costmap_update",
-                               first_match_only=True)
-    if not found:
-        raise SystemExit("bench_costmap_update not built: build carolo_costmap first")
-    load_before = os.getloadavg()[0]
-    run = subprocess.run([found[0], str(ITERATIONS)], capture_output=True, text=True, check=True)
-    configs = [json.loads(line) for line in run.stdout.splitlines() if line.strip()]
-    for c in configs:
-        c["meets_goal"] = c["total_ms"]["median"] <= GOAL_MS
-    result = {
-        "benchmark": "costmap",
-        "what": ("one LayeredCostmap update, 9 x 9 m at 0.05 m, rolling, obstacle + inflation layers, "
-                 "683-beam scan + 500-point road cloud buffered (tf2) each update; "
-                 "total = buffering + updateMap (wall time); total_cpu = the same in thread CPU time"),
-        "goal_ms": GOAL_MS,
-        "meets_goal": all(c["meets_goal"] for c in configs),
-        "configs": configs,
-        "machine": {"nproc": os.cpu_count(), "cpu": cpu_model(), "loadavg_1min": load_before},
-    }
+    result = run_cpp_bench("carolo_costmap", "bench_costmap_update", "costmap",
+                           ("one LayeredCostmap update, 9 x 9 m at 0.05 m, rolling, obstacle + inflation layers, "
+                            "683-beam scan + 500-point road cloud buffered (tf2) each update; "
+                            "total = buffering + updateMap (wall time); total_cpu = the same in thread CPU time"),
+                           GOAL_MS, args=[str(ITERATIONS)], median_ms=lambda c: c["total_ms"]["median"],
+                           configurations=True)
+    machine = result["machine"]
     print(f"{'configuration':<40}{'total med':>10}{'p95':>9}{'max':>9}{'cpu med':>9}{'cpu p95':>9}"
           f"{'update med':>12}{'buffer med':>12}{'goal':>7}")
-    for c in configs:
+    for c in result["configs"]:
         t, u, b, cpu = c["total_ms"], c["update_ms"], c["buffer_ms"], c["total_cpu_ms"]
         print(f"{c['config']:<40}{t['median']:>10.3f}{t['p95']:>9.3f}{t['max']:>9.3f}{cpu['median']:>9.3f}"
               f"{cpu['p95']:>9.3f}{u['median']:>12.3f}{b['median']:>12.3f}{GOAL_MS:>7.1f}")
     print(f"(ms wall time, cpu = this thread's CPU time; {ITERATIONS} updates each; "
-          f"1-min load average {load_before:.2f} on {os.cpu_count()} cores)")
-    out = workspace_root() / "bench-results" / "costmap.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=2) + "\n")
+          f"1-min load average {machine['loadavg_1min']:.2f} on {machine['nproc']} cores)")
     if not result["meets_goal"]:
         print(f"median update above the {GOAL_MS} ms goal", file=sys.stderr)
 

@@ -1,11 +1,9 @@
 // One update of a 9 x 9 m, 0.05 m rolling master grid with obstacle + inflation layers, fed by a full
 // 683-beam scan and a 500-point road cloud through the observation buffers (tf2 transforms included).
 // Prints one JSON object per configuration; bench/bench_costmap.py drives it.
-#include <geometry_msgs/TransformStamped.h>
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
-#include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/buffer.h>
 
 #include <algorithm>
@@ -18,14 +16,15 @@
 #include <string>
 #include <vector>
 
-#include <carolo_costmap/footprint.h>
-#include <carolo_costmap/inflation_layer.h>
-#include <carolo_costmap/layered_costmap.h>
-#include <carolo_costmap/observation_buffer.h>
-#include <carolo_costmap/obstacle_layer.h>
+#include <carolo_costmap/test_support.h>
 
 namespace
 {
+using carolo_costmap::test_support::makeTransform;
+using carolo_costmap::test_support::ObstacleInflationStack;
+using carolo_costmap::test_support::Stats;
+using carolo_costmap::test_support::summarize;
+using carolo_costmap::test_support::thesisSource;
 using Clock = std::chrono::steady_clock;
 
 // CPU time of this thread: unlike wall time, not inflated when other processes preempt us.
@@ -34,56 +33,6 @@ double threadCpuMs()
   timespec ts;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-// The plugins without a parameter server (their onInitialize reads ~/<name>/...).
-class BenchObstacleLayer : public carolo_costmap::ObstacleLayer
-{
-public:
-  void onInitialize() override
-  {
-    rolling_window_ = layered_costmap_->isRolling();
-    global_frame_ = layered_costmap_->getGlobalFrameID();
-    default_value_ = carolo_costmap::NO_INFORMATION;
-    enabled_ = true;
-    current_ = true;
-    matchSize();
-  }
-  void addBuffer(const std::shared_ptr<carolo_costmap::ObservationBuffer>& buffer)
-  {
-    observation_buffers_.push_back(buffer);
-    marking_buffers_.push_back(buffer);
-    clearing_buffers_.push_back(buffer);
-  }
-};
-
-class BenchInflationLayer : public carolo_costmap::InflationLayer
-{
-public:
-  void onInitialize() override
-  {
-    enabled_ = true;
-    current_ = true;
-  }
-};
-
-geometry_msgs::TransformStamped makeTransform(const std::string& parent, const std::string& child, double x, double y,
-                                              double z, double yaw, const ros::Time& stamp)
-{
-  geometry_msgs::TransformStamped t;
-  t.header.frame_id = parent;
-  t.header.stamp = stamp;
-  t.child_frame_id = child;
-  t.transform.translation.x = x;
-  t.transform.translation.y = y;
-  t.transform.translation.z = z;
-  tf2::Quaternion q;
-  q.setRPY(0, 0, yaw);
-  t.transform.rotation.x = q.x();
-  t.transform.rotation.y = q.y();
-  t.transform.rotation.z = q.z();
-  t.transform.rotation.w = q.w();
-  return t;
 }
 
 // Distance along a ray from (ox, oy) at angle a to the nearest of a few walls and boxes (world frame).
@@ -157,44 +106,20 @@ sensor_msgs::PointCloud2 makeRoadCloud(const ros::Time& stamp, std::mt19937& rng
   return cloud;
 }
 
-struct Stats
-{
-  double median, p95, max, mean;
-};
-
-Stats summarize(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  double sum = 0;
-  for (double x : v)
-    sum += x;
-  return { v[v.size() / 2], v[static_cast<size_t>(v.size() * 0.95)], v.back(), sum / v.size() };
-}
-
 void runConfiguration(const char* label, double inflation_radius, int iterations)
 {
   ros::Time::setNow(ros::Time(1000.0));
   tf2_ros::Buffer tf(ros::Duration(30.0));
   tf.setTransform(makeTransform("base_footprint", "laser", 0.12, 0.0, 0.18, 0.0, ros::Time(0)), "bench", true);
 
-  carolo_costmap::LayeredCostmap layered("odom", true, true);
-  layered.resizeMap(180, 180, 0.05, -4.5, -4.5);
-  auto obstacles = boost::make_shared<BenchObstacleLayer>();
-  auto inflation = boost::make_shared<BenchInflationLayer>();
-  layered.addPlugin(obstacles);
-  layered.addPlugin(inflation);
-  obstacles->initialize(&layered, "obstacle_layer", &tf);
-  inflation->initialize(&layered, "inflation_layer", &tf);
-  layered.setFootprint(carolo_costmap::makeFootprintFromRadius(0.1));
-  inflation->setInflationParameters(inflation_radius, 10.0);
+  ObstacleInflationStack stack({ 180, 180, 0.05, -4.5, -4.5 }, inflation_radius, 10.0, &tf);
+  carolo_costmap::LayeredCostmap& layered = stack.layered;
 
   // The thesis' sources: the scan and the road points, marking and clearing, 3.5 / 4.5 m.
-  auto scan_buffer = std::make_shared<carolo_costmap::ObservationBuffer>("scan_filtered", 0.0, 0.0, -1.0, 2.0, 3.5,
-                                                                         4.5, tf, "odom", "", 0.3);
-  auto road_buffer = std::make_shared<carolo_costmap::ObservationBuffer>("NavPointData", 0.0, 0.0, -1.0, 2.0, 3.5,
-                                                                         4.5, tf, "odom", "", 0.3);
-  obstacles->addBuffer(scan_buffer);
-  obstacles->addBuffer(road_buffer);
+  auto scan_buffer = thesisSource("scan_filtered", tf);
+  auto road_buffer = thesisSource("NavPointData", tf);
+  stack.obstacles->addBuffer(scan_buffer);
+  stack.obstacles->addBuffer(road_buffer);
 
   std::mt19937 rng(42);
   std::vector<double> buffer_ms, update_ms, total_ms, cpu_ms;

@@ -2,9 +2,7 @@
 // inflation plugins combined by a rolling LayeredCostmap. References: analytic geometry, brute force.
 #include <gtest/gtest.h>
 
-#include <geometry_msgs/TransformStamped.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
-#include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/buffer.h>
 #include <xmlrpcpp/XmlRpcValue.h>
 
@@ -19,6 +17,7 @@
 #include <carolo_costmap/observation_buffer.h>
 #include <carolo_costmap/obstacle_layer.h>
 #include <carolo_costmap/params.h>
+#include <carolo_costmap/test_support.h>
 
 using carolo_costmap::Costmap2D;
 using carolo_costmap::FREE_SPACE;
@@ -28,28 +27,10 @@ using carolo_costmap::NO_INFORMATION;
 using carolo_costmap::Observation;
 using carolo_costmap::ObservationBuffer;
 using carolo_costmap::ObservationError;
+using carolo_costmap::test_support::makeTransform;
 
 namespace
 {
-geometry_msgs::TransformStamped makeTransform(const std::string& parent, const std::string& child, double x, double y,
-                                              double z, double yaw, const ros::Time& stamp)
-{
-  geometry_msgs::TransformStamped t;
-  t.header.frame_id = parent;
-  t.header.stamp = stamp;
-  t.child_frame_id = child;
-  t.transform.translation.x = x;
-  t.transform.translation.y = y;
-  t.transform.translation.z = z;
-  tf2::Quaternion q;
-  q.setRPY(0, 0, yaw);
-  t.transform.rotation.x = q.x();
-  t.transform.rotation.y = q.y();
-  t.transform.rotation.z = q.z();
-  t.transform.rotation.w = q.w();
-  return t;
-}
-
 sensor_msgs::LaserScan makeScan(const std::vector<float>& ranges, const ros::Time& stamp)
 {
   sensor_msgs::LaserScan scan;
@@ -308,46 +289,12 @@ TEST(Params, RangeErrorsNameTheParameter)
 
 namespace
 {
-// The plugins without a parameter server: onInitialize replaced by what the parameters would set.
-class TestObstacleLayer : public carolo_costmap::ObstacleLayer
+// Obstacle + inflation layers on a 6 x 6 m rolling window without a parameter server or tf.
+struct Stack : carolo_costmap::test_support::ObstacleInflationStack
 {
-public:
-  void onInitialize() override
-  {
-    rolling_window_ = layered_costmap_->isRolling();
-    global_frame_ = layered_costmap_->getGlobalFrameID();
-    default_value_ = layered_costmap_->isTrackingUnknown() ? NO_INFORMATION : FREE_SPACE;
-    enabled_ = true;
-    current_ = true;
-    matchSize();
-  }
-};
-
-class TestInflationLayer : public carolo_costmap::InflationLayer
-{
-public:
-  void onInitialize() override
-  {
-    enabled_ = true;
-    current_ = true;
-  }
-};
-
-struct Stack
-{
-  carolo_costmap::LayeredCostmap layered{ "odom", true, true };
-  boost::shared_ptr<TestObstacleLayer> obstacles = boost::make_shared<TestObstacleLayer>();
-  boost::shared_ptr<TestInflationLayer> inflation = boost::make_shared<TestInflationLayer>();
-
   Stack(double inflation_radius, double scaling)
+    : ObstacleInflationStack({ 120, 120, 0.05, -3.0, -3.0 }, inflation_radius, scaling, nullptr)
   {
-    layered.resizeMap(120, 120, 0.05, -3.0, -3.0);
-    layered.addPlugin(obstacles);
-    layered.addPlugin(inflation);
-    obstacles->initialize(&layered, "obstacles", nullptr);
-    inflation->initialize(&layered, "inflation", nullptr);
-    layered.setFootprint(carolo_costmap::makeFootprintFromRadius(0.1));
-    inflation->setInflationParameters(inflation_radius, scaling);
   }
 };
 

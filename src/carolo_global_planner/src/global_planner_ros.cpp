@@ -1,11 +1,11 @@
 #include "carolo_global_planner/global_planner_ros.h"
 
 #include <cmath>
-#include <mutex>
 #include <stdexcept>
 
 #include <carolo_costmap/costmap_2d.h>
 #include <carolo_costmap/costmap_2d_ros.h>
+#include <carolo_costmap/costmap_snapshot.h>
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <tf2/utils.h>
@@ -85,20 +85,11 @@ bool GlobalPlanner::makePlan(const geometry_msgs::PoseStamped& start, const geom
     ROS_ERROR_THROTTLE(1.0, "%s: start or goal position is not finite", name_.c_str());
     return false;
   }
-  carolo_nav_core::CostGridView view;
-  {
-    // Plan on a snapshot so the costmap's update thread is held up only for the copy.
-    carolo_costmap::Costmap2D* costmap = costmap_ros_->getCostmap();
-    std::lock_guard<carolo_costmap::Costmap2D::mutex_t> lock(*costmap->getMutex());
-    view.width = static_cast<int>(costmap->getSizeInCellsX());
-    view.height = static_cast<int>(costmap->getSizeInCellsY());
-    view.resolution = costmap->getResolution();
-    view.origin_x = costmap->getOriginX();
-    view.origin_y = costmap->getOriginY();
-    const unsigned char* cells = costmap->getCharMap();
-    snapshot_.assign(cells, cells + static_cast<size_t>(view.width) * view.height);
-  }
-  view.costs = snapshot_.data();
+  // Plan on a snapshot so the costmap's update thread is held up only for the copy.
+  carolo_costmap::snapshotCostmap(*costmap_ros_->getCostmap(), snapshot_);
+  const carolo_nav_core::CostGridView view{static_cast<int>(snapshot_.size_x), static_cast<int>(snapshot_.size_y),
+                                           snapshot_.resolution, snapshot_.origin_x, snapshot_.origin_y,
+                                           snapshot_.cells.data()};
   const PlanResult result = planner_->plan(view, s, g);
   if (!result.ok()) {
     ROS_WARN_THROTTLE(1.0, "%s: no plan from (%.2f, %.2f) to (%.2f, %.2f): %s", name_.c_str(), s.x, s.y, g.x, g.y,

@@ -5,6 +5,7 @@
 
 #include <carolo_costmap/costmap_2d.h>
 #include <carolo_costmap/costmap_2d_ros.h>
+#include <carolo_costmap/costmap_snapshot.h>
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <tf2/utils.h>
@@ -222,19 +223,10 @@ bool TebLocalPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel) 
     last_cmd_ = Velocity();
     return true;
   }
-  carolo_nav_core::CostGridView view;
-  {
-    carolo_costmap::Costmap2D* costmap = costmap_ros_->getCostmap();
-    std::lock_guard<carolo_costmap::Costmap2D::mutex_t> lock(*costmap->getMutex());
-    view.width = static_cast<int>(costmap->getSizeInCellsX());
-    view.height = static_cast<int>(costmap->getSizeInCellsY());
-    view.resolution = costmap->getResolution();
-    view.origin_x = costmap->getOriginX();
-    view.origin_y = costmap->getOriginY();
-    const unsigned char* cells = costmap->getCharMap();
-    snapshot_.assign(cells, cells + static_cast<size_t>(view.width) * view.height);
-  }
-  view.costs = snapshot_.data();
+  carolo_costmap::snapshotCostmap(*costmap_ros_->getCostmap(), snapshot_);
+  const carolo_nav_core::CostGridView view{static_cast<int>(snapshot_.size_x), static_cast<int>(snapshot_.size_y),
+                                           snapshot_.resolution, snapshot_.origin_x, snapshot_.origin_y,
+                                           snapshot_.cells.data()};
   PlanRequest req;
   req.robot = pose;
   req.robot_vel = vel;

@@ -5,38 +5,16 @@ Goal <= 1.0 ms.
 """
 from __future__ import annotations
 
-import json
-import os
-import subprocess
-
-from carolo_bringup.bench_util import cpu_model, workspace_root
-from catkin.find_in_workspaces import find_in_workspaces
+from carolo_bringup.bench_util import run_cpp_bench
 
 GOAL_MS = 1.0
 
 
 def main() -> None:
-    found = find_in_workspaces(["libexec"], project="dynamic_cost_layer", path="bench_dynamic_layer",
-                               first_match_only=True)
-    if not found:
-        raise SystemExit("bench_dynamic_layer not built: build dynamic_cost_layer first")
-    figures = json.loads(subprocess.run([found[0]], capture_output=True, text=True, check=True).stdout)
-    result = {
-        "benchmark": "dynamic_layer",
-        "what": (
-            "100 discs of 1 m radius (0.05 m cells) into a 9 x 9 m grid, checks included"
-        ),
-        "goal_ms": GOAL_MS,
-        "meets_goal": figures["median_ms"] <= GOAL_MS,  # the median resists load from other processes
-        **figures,
-        "machine": {"nproc": os.cpu_count(), "cpu": cpu_model()},
-    }
+    r = run_cpp_bench("dynamic_cost_layer", "bench_dynamic_layer", "dynamic_layer",
+                      "100 discs of 1 m radius (0.05 m cells) into a 9 x 9 m grid, checks included", GOAL_MS)
     print(f"{'benchmark':<16}{'mean ms':>10}{'median ms':>12}{'p95 ms':>10}{'goal ms':>10}")
-    print(f"{'dynamic_layer':<16}{figures['mean_ms']:>10.4f}{figures['median_ms']:>12.4f}{figures['p95_ms']:>10.4f}"
-          f"{GOAL_MS:>10.2f}")
-    out = workspace_root() / "bench-results" / "dynamic_layer.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(result, indent=2) + "\n")
+    print(f"{'dynamic_layer':<16}{r['mean_ms']:>10.4f}{r['median_ms']:>12.4f}{r['p95_ms']:>10.4f}{GOAL_MS:>10.2f}")
 
 
 if __name__ == "__main__":

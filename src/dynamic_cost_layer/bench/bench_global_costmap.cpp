@@ -10,24 +10,23 @@
 #include <random>
 #include <vector>
 
-#include <geometry_msgs/TransformStamped.h>
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
-#include <tf2/LinearMath/Quaternion.h>
 #include <tf2_ros/buffer.h>
 
-#include <carolo_costmap/footprint.h>
-#include <carolo_costmap/inflation_layer.h>
-#include <carolo_costmap/layered_costmap.h>
-#include <carolo_costmap/observation_buffer.h>
-#include <carolo_costmap/obstacle_layer.h>
+#include <carolo_costmap/test_support.h>
 
 #include "dynamic_cost_layer/dynamic_cost_layer.h"
 
 namespace
 {
+using carolo_costmap::test_support::makeTransform;
+using carolo_costmap::test_support::ObstacleInflationStack;
+using carolo_costmap::test_support::Stats;
+using carolo_costmap::test_support::summarize;
+using carolo_costmap::test_support::thesisSource;
 using Clock = std::chrono::steady_clock;
 
 // The layers without a parameter server or subscriptions.
@@ -41,55 +40,6 @@ protected:
     matchSize();
   }
 };
-
-class BenchObstacleLayer : public carolo_costmap::ObstacleLayer
-{
-public:
-  void onInitialize() override
-  {
-    rolling_window_ = layered_costmap_->isRolling();
-    global_frame_ = layered_costmap_->getGlobalFrameID();
-    default_value_ = carolo_costmap::NO_INFORMATION;
-    enabled_ = true;
-    current_ = true;
-    matchSize();
-  }
-  void addBuffer(const std::shared_ptr<carolo_costmap::ObservationBuffer>& buffer)
-  {
-    observation_buffers_.push_back(buffer);
-    marking_buffers_.push_back(buffer);
-    clearing_buffers_.push_back(buffer);
-  }
-};
-
-class BenchInflationLayer : public carolo_costmap::InflationLayer
-{
-public:
-  void onInitialize() override
-  {
-    enabled_ = true;
-    current_ = true;
-  }
-};
-
-geometry_msgs::TransformStamped transformMsg(const char* parent, const char* child, double x, double y, double z,
-                                             double yaw, const ros::Time& stamp)
-{
-  geometry_msgs::TransformStamped t;
-  t.header.frame_id = parent;
-  t.header.stamp = stamp;
-  t.child_frame_id = child;
-  t.transform.translation.x = x;
-  t.transform.translation.y = y;
-  t.transform.translation.z = z;
-  tf2::Quaternion q;
-  q.setRPY(0, 0, yaw);
-  t.transform.rotation.x = q.x();
-  t.transform.rotation.y = q.y();
-  t.transform.rotation.z = q.z();
-  t.transform.rotation.w = q.w();
-  return t;
-}
 
 // Range from (ox, oy) along angle a to the walls of a straight road corridor and two boxes.
 double castRay(double ox, double oy, double a)
@@ -194,20 +144,6 @@ sensor_msgs::PointCloudPtr makeDiscCloud(const ros::Time& stamp, std::mt19937& r
   }
   return cloud;
 }
-
-struct Stats
-{
-  double median, p95, max, mean;
-};
-
-Stats summarize(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  double sum = 0;
-  for (double x : v)
-    sum += x;
-  return { v[v.size() / 2], v[static_cast<size_t>(v.size() * 0.95)], v.back(), sum / v.size() };
-}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -216,27 +152,15 @@ int main(int argc, char** argv)
   ros::Time::init();
   ros::Time::setNow(ros::Time(1000.0));
   tf2_ros::Buffer tf(ros::Duration(30.0));
-  tf.setTransform(transformMsg("base_footprint", "hokuyo_link", 0.175, 0.0, 0.136, 0.0, ros::Time(0)), "bench", true);
+  tf.setTransform(makeTransform("base_footprint", "hokuyo_link", 0.175, 0.0, 0.136, 0.0, ros::Time(0)), "bench", true);
 
-  carolo_costmap::LayeredCostmap layered("odom", true, true);
-  layered.resizeMap(180, 180, 0.05, -4.5, -4.5);
   auto dynamic = boost::make_shared<BenchDynamicLayer>();
-  auto obstacles = boost::make_shared<BenchObstacleLayer>();
-  auto inflation = boost::make_shared<BenchInflationLayer>();
-  layered.addPlugin(dynamic);
-  layered.addPlugin(obstacles);
-  layered.addPlugin(inflation);
-  dynamic->initialize(&layered, "dynamic_layer", &tf);
-  obstacles->initialize(&layered, "obstacle_layer", &tf);
-  inflation->initialize(&layered, "inflation_layer", &tf);
-  layered.setFootprint(carolo_costmap::makeFootprintFromRadius(0.1));
-  inflation->setInflationParameters(0.05, 10.0);
-  auto scan_buffer = std::make_shared<carolo_costmap::ObservationBuffer>("scan_filtered", 0.0, 0.0, -1.0, 2.0, 3.5,
-                                                                         4.5, tf, "odom", "", 0.3);
-  auto road_buffer = std::make_shared<carolo_costmap::ObservationBuffer>("NavPointData", 0.0, 0.0, -1.0, 2.0, 3.5,
-                                                                         4.5, tf, "odom", "", 0.3);
-  obstacles->addBuffer(scan_buffer);
-  obstacles->addBuffer(road_buffer);
+  ObstacleInflationStack stack({ 180, 180, 0.05, -4.5, -4.5 }, 0.05, 10.0, &tf, dynamic, "dynamic_layer");
+  carolo_costmap::LayeredCostmap& layered = stack.layered;
+  auto scan_buffer = thesisSource("scan_filtered", tf);
+  auto road_buffer = thesisSource("NavPointData", tf);
+  stack.obstacles->addBuffer(scan_buffer);
+  stack.obstacles->addBuffer(road_buffer);
 
   std::mt19937 rng(5);
   std::vector<double> total_ms, update_ms;
@@ -247,7 +171,7 @@ int main(int argc, char** argv)
     const ros::Time stamp(1000.0 + 0.2 * k);
     ros::Time::setNow(stamp);
     const double x = 0.1 * k - 2.0, y = 0.2 * std::sin(0.05 * k), yaw = 0.1 * std::cos(0.05 * k);
-    tf.setTransform(transformMsg("odom", "base_footprint", x, y, 0.0, yaw, stamp), "bench");
+    tf.setTransform(makeTransform("odom", "base_footprint", x, y, 0.0, yaw, stamp), "bench");
     const sensor_msgs::LaserScan scan = makeScan(x + 0.175 * std::cos(yaw), y + 0.175 * std::sin(yaw), yaw, stamp, rng);
     const sensor_msgs::PointCloud2 road = makeRoadCloud(stamp, rng);
     const sensor_msgs::PointCloudPtr discs = makeDiscCloud(stamp, rng);

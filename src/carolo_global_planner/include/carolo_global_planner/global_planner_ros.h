@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <carolo_costmap/costmap_snapshot.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
 
@@ -26,7 +27,7 @@ class GlobalPlanner : public carolo_nav_core::BaseGlobalPlanner {
  private:
   carolo_costmap::Costmap2DROS* costmap_ros_ = nullptr;
   std::unique_ptr<GridPlanner> planner_;
-  std::vector<uint8_t> snapshot_;
+  carolo_costmap::CostmapSnapshot snapshot_;  // the costmap copy the planner works on
   ros::Publisher plan_pub_;
   std::string name_;
   bool publish_potential_ = false;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <carolo_costmap/costmap_snapshot.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
@@ -40,7 +41,7 @@ class TebLocalPlannerROS : public carolo_nav_core::BaseLocalPlanner {
   bool have_plan_ = false;
   bool goal_reached_ = false;
   double control_period_ = 0.2;
-  std::vector<uint8_t> snapshot_;
+  carolo_costmap::CostmapSnapshot snapshot_;  // the costmap copy the planner works on
   ros::Subscriber odom_sub_;
   ros::Publisher local_plan_pub_;
   mutable std::mutex odom_mutex_;
