@@ -166,17 +166,23 @@ class MarkFreeSpaceTest(unittest.TestCase):
                                  for o in OFFSETS.values()])
         assert_same_points(self, slam, np.vstack([lidar, road_points]))
 
-        # points: one inflated left point (the last), right border cleared every 0.5 m, one
-        # cost-free zone on the box (its face is 0.2 m wide, less than ClearPointDistance).
+        # points: one inflated left point (the last), an off-road band right of the right border
+        # every 0.5 m, right border cleared every 0.5 m, one cost-free zone on the box (its face is
+        # 0.2 m wide, less than ClearPointDistance), moved left until its rim touches the right border.
         cloud = self.points.last()
         self.assertEqual([c.name for c in cloud.channels], ["InflationRadius", "MaxCost", "MinCost"])
         radius, max_cost, min_cost = (np.array(c.values) for c in cloud.channels)
         centres = np.array([[p.x, p.y] for p in cloud.points])
         marking = max_cost > 0
-        self.assertEqual(int(marking.sum()), 1)
-        np.testing.assert_allclose(centres[marking][0], [2.0, 1.35], atol=1e-4)
-        self.assertAlmostEqual(radius[marking][0], 0.9 + 0.9 * 0.5, places=5)
-        self.assertEqual((max_cost[marking][0], min_cost[marking][0]), (150.0, 20.0))
+        band = max_cost == 200.0
+        self.assertEqual(int((marking & ~band).sum()), 1)
+        left_disc = marking & ~band
+        np.testing.assert_allclose(centres[left_disc][0], [2.0, 1.35], atol=1e-4)
+        self.assertAlmostEqual(radius[left_disc][0], 0.9 + 0.9 * 0.5, places=5)
+        self.assertEqual((max_cost[left_disc][0], min_cost[left_disc][0]), (150.0, 20.0))
+        np.testing.assert_allclose(np.sort(centres[band][:, 0]), [0.5, 1.0, 1.5, 2.0], atol=1e-4)
+        np.testing.assert_allclose(centres[band][:, 1], -0.45 - 0.05 - 0.5, atol=1e-4)
+        np.testing.assert_allclose(radius[band], 0.5, atol=1e-5)
         self.assertTrue(np.all(np.flatnonzero(~marking) > np.flatnonzero(marking).max()), "clearing not last")
         right = ~marking & np.isclose(centres[:, 1], -0.45)
         np.testing.assert_allclose(np.sort(centres[right][:, 0]), [0.5, 1.0, 1.5, 2.0], atol=1e-4)
@@ -184,7 +190,7 @@ class MarkFreeSpaceTest(unittest.TestCase):
         zones = ~marking & ~right
         self.assertEqual(int(zones.sum()), 1)
         self.assertAlmostEqual(centres[zones][0][0], BOX_X, places=3)
-        self.assertLessEqual(abs(centres[zones][0][1]), BOX_HALF_WIDTH + 1e-3)
+        self.assertAlmostEqual(centres[zones][0][1], -0.45 + 1.2, places=3)
         self.assertAlmostEqual(radius[zones][0], 1.2, places=5)
         self.assertTrue(np.all(min_cost[~marking] == 0))
 
@@ -202,11 +208,11 @@ class MarkFreeSpaceTest(unittest.TestCase):
 
         def four_left_points() -> bool:
             last = self.points.last()
-            return last is not None and sum(1 for v in last.channels[1].values if v > 0) == 4
+            return last is not None and sum(1 for v in last.channels[1].values if 0 < v < 200) == 4
         self.assertTrue(self.feed_until(four_left_points, road_msg(), ranges), "reconfigure not applied")
         last = self.points.last()
         costs = last.channels[1].values
-        left = np.array([[p.x, p.y] for p, v in zip(last.points, costs, strict=True) if v > 0])
+        left = np.array([[p.x, p.y] for p, v in zip(last.points, costs, strict=True) if 0 < v < 200])
         np.testing.assert_allclose(np.sort(left[:, 0]), [0.5, 1.0, 1.5, 2.0], atol=1e-4)
 
 

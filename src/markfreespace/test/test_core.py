@@ -99,12 +99,16 @@ def test_dynamic_discs_point_by_point() -> None:
     expected = []
     for x in (0.5, 1.0, 1.5, 2.0):
         expected.append((x, 1.35, left_r, 150.0, 20.0))
+    band_r = 0.5  # OffRoadWidth / 2, centred OFFROAD_MARGIN + band_r right of the right border
+    for x in (0.5, 1.0, 1.5, 2.0):
+        expected.append((x, -0.45 - core.OFFROAD_MARGIN - band_r, band_r, 200.0, 200.0))
     for x in (0.5, 1.0, 1.5, 2.0):
         expected.append((x, -0.45, clear_r, 0.0, 0.0))
     # On-lane obstacle points (1.0, 0), (1.02, 0.05), (1.6, -0.2), thinned from the end by 0.5 m:
-    # (1.6, -0.2) kept, (1.02, 0.05) is 0.63 m from it -> kept, (1.0, 0.0) 0.05 m from that -> dropped.
-    expected.append((1.02, 0.05, 1.2, 0.0, 0.0))
-    expected.append((1.6, -0.2, 1.2, 0.0, 0.0))
+    # (1.6, -0.2) kept, (1.02, 0.05) is 0.63 m from it -> kept, (1.0, 0.0) 0.05 m from that -> dropped;
+    # each zone moved left until its rim touches the right border (y = -0.45 + 1.2)
+    expected.append((1.02, -0.45 + 1.2, 1.2, 0.0, 0.0))
+    expected.append((1.6, -0.45 + 1.2, 1.2, 0.0, 0.0))
     assert len(discs) == len(expected)
     for k, (x, y, r, hi, lo) in enumerate(expected):
         assert discs.xy[k] == pytest.approx((x, y), abs=1e-9), k
@@ -116,7 +120,7 @@ def test_dynamic_discs_point_by_point() -> None:
 
 
 def test_default_parameters_inflate_only_the_last_left_point() -> None:
-    discs = core.dynamic_discs(straight_road(), np.zeros((0, 2)), core.Params())
+    discs = core.dynamic_discs(straight_road(), np.zeros((0, 2)), core.Params(OffRoadCost=0.0))
     marking = discs.max_cost > 0
     assert marking.sum() == 1
     assert discs.xy[marking][0] == pytest.approx((2.0, 1.35))
@@ -126,7 +130,7 @@ def test_default_parameters_inflate_only_the_last_left_point() -> None:
 def test_radii_follow_the_detected_lane_widths() -> None:
     road = straight_road()
     road.lane_width_left, road.lane_width_right = 0.8, 1.0
-    params = core.Params(LeftInflation=0.3, RightRemoval=0.7)
+    params = core.Params(LeftInflation=0.3, RightRemoval=0.7, OffRoadCost=0.0)
     discs = core.dynamic_discs(road, np.zeros((0, 2)), params)
     assert set(np.round(discs.radius, 9)) == {round(0.8 + 1.0 * 0.3, 9), round(1.0 * 0.7, 9)}
 
@@ -177,3 +181,44 @@ def test_normalize_params_keeps_min_cost_below_max_cost() -> None:
     assert any("above MaxCost" in w for w in warnings)
     assert any("neutral cost 50" in w for w in core.normalize_params(core.Params(MinCost=50))[1])
     assert core.normalize_params(core.Params())[1] == []
+
+
+def _rim(discs: core.Discs, mask: np.ndarray, n: int = 720) -> np.ndarray:
+    a = np.linspace(0, 2 * math.pi, n, endpoint=False)
+    ring = np.column_stack([np.cos(a), np.sin(a)])
+    return np.vstack([c + r * ring for c, r in zip(discs.xy[mask], discs.radius[mask], strict=True)])
+
+
+def _lateral_from(line: core.Line, pts: np.ndarray) -> np.ndarray:
+    """Signed distance (+ left) of points from a densely sampled line, brute force."""
+    xs = np.linspace(line.x_min - 3, line.x_max + 3, 20001)
+    curve = np.column_stack([xs, line.y(xs)])
+    d = np.linalg.norm(pts[:, None, :] - curve[None, :, :], axis=2)
+    k = np.argmin(d, axis=1)
+    tangent = np.gradient(curve, axis=0)[k]
+    side = np.sign(tangent[:, 0] * (pts[:, 1] - curve[k, 1]) - tangent[:, 1] * (pts[:, 0] - curve[k, 0]))
+    return side * d[np.arange(len(pts)), k]
+
+
+@pytest.mark.parametrize("road_fn", [straight_road, curved_road])
+def test_off_road_band_lies_right_of_the_right_border(road_fn) -> None:
+    road = road_fn()
+    discs = core.dynamic_discs(road, np.zeros((0, 2)), core.Params(ClearPointDistance=0.25))
+    band = discs.max_cost == 200.0
+    assert band.sum() > 3
+    rim = _rim(discs, band, 90)
+    lateral = _lateral_from(road.right, rim)
+    assert lateral.max() <= -core.OFFROAD_MARGIN + 2e-3      # never reaches into the lane
+    assert lateral.min() >= -core.OFFROAD_MARGIN - 1.0 - 2e-3  # OffRoadWidth wide
+
+
+@pytest.mark.parametrize("road_fn", [straight_road, curved_road])
+def test_obstacle_zones_open_the_left_lane_not_the_off_road_side(road_fn) -> None:
+    road = road_fn()
+    obstacle = np.array([[1.2, road.right.y(np.array([1.2]))[0] + 0.3]])  # 0.3 m left of the right border
+    discs = core.dynamic_discs(road, obstacle, core.Params())
+    zones = (discs.max_cost == 0) & np.isclose(discs.radius, 1.2)
+    assert zones.sum() == 1
+    lateral = _lateral_from(road.right, _rim(discs, zones))
+    assert lateral.min() >= -0.03  # a tangent disc of a curve stays within a few cm of it
+    assert lateral.max() == pytest.approx(2.4, abs=0.05)  # the whole left lane around the obstacle

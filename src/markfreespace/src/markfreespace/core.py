@@ -27,6 +27,8 @@ class Params:
     ObstacleRemoval: float = 1.2  # radius of the cost-free zone around obstacles on the road [m], 0..2
     InflPointDistance: float = 0.0  # spacing of inflated left-border points [m], 0 = only the last point
     ClearPointDistance: float = 0.5  # spacing of clearing points [m], 0 = only the last point
+    OffRoadCost: float = 200.0  # cost of the band right of the right border, 0..253 (0 = no band)
+    OffRoadWidth: float = 1.0  # width of that band [m]
     sample_step: float = 0.05  # spacing of the points sampled on each road line [m]
 
 
@@ -42,6 +44,16 @@ class Line:
     def y(self, x: np.ndarray) -> np.ndarray:
         coefficients = np.asarray(self.coefficients, dtype=float)
         return np.polynomial.polynomial.polyval(np.asarray(x, dtype=float), coefficients)
+
+    def slope(self, x: np.ndarray) -> np.ndarray:
+        coefficients = np.asarray(self.coefficients, dtype=float)
+        return np.polynomial.polynomial.polyval(np.asarray(x, dtype=float),
+                                                np.polynomial.polynomial.polyder(coefficients))
+
+    def left_normal(self, x: np.ndarray) -> np.ndarray:
+        """Unit normals (N×2) pointing to the left of travel (+y side) at x."""
+        k = self.slope(x)
+        return np.column_stack([-k, np.ones_like(k)]) / np.hypot(k, 1.0)[:, None]
 
     def covers(self, x: np.ndarray) -> np.ndarray:
         x = np.asarray(x, dtype=float)
@@ -195,13 +207,20 @@ def transform_points(points: np.ndarray, matrix: np.ndarray) -> np.ndarray:
     return (homogeneous @ np.asarray(matrix, dtype=float).T)[:, :3]
 
 
+OFFROAD_MARGIN = 0.05  # m between the right border's centre line and the off-road band
+
+
 def dynamic_discs(road: Road, obstacles: np.ndarray, params: Params) -> Discs:
     """The dynamic cost layer's discs:
     - left border, thinned by InflPointDistance: radius laneWidthLeft + laneWidthRight * LeftInflation,
       cost MaxCost falling to MinCost;
+    - off the road right of the right border, thinned by ClearPointDistance: a band OffRoadWidth wide
+      at OffRoadCost (above the left lane's MaxCost: passing an obstacle beyond the right border, where
+      no detected marking blocks the way yet, costs more than passing on the left lane);
     - right border, thinned by ClearPointDistance: radius laneWidthRight * RightRemoval, cleared;
     - lidar points on the right lane (between the detected right border and middle line), thinned by
-      ClearPointDistance: radius ObstacleRemoval, cleared.
+      ClearPointDistance: radius ObstacleRemoval, cleared, the disc moved left so that it ends at the
+      right border (it opens the left lane for passing, never the off-road side).
     Clearing discs come last so that nothing painted after them overrides them."""
     discs = Discs.empty()
     if not road.found or not widths_usable(road):
@@ -210,13 +229,28 @@ def dynamic_discs(road: Road, obstacles: np.ndarray, params: Params) -> Discs:
     discs = discs.extend(left, road.lane_width_left + road.lane_width_right * params.LeftInflation,
                          params.MaxCost, params.MinCost)
     right = thin_from_end(sample_line(road.right, params.sample_step), params.ClearPointDistance)
+    if params.OffRoadCost > 0 and params.OffRoadWidth > 0 and len(right) > 0:
+        band_radius = params.OffRoadWidth / 2
+        centres = right - road.right.left_normal(right[:, 0]) * (band_radius + OFFROAD_MARGIN)
+        discs = discs.extend(centres, band_radius, params.OffRoadCost, params.OffRoadCost)
     discs = discs.extend(right, road.lane_width_right * params.RightRemoval, 0.0, 0.0)
     obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 2)
     on_road = obstacles[on_right_lane(obstacles, road.middle, road.right)]
     if len(on_road) > 0 and params.ObstacleRemoval > 0:
         zones = thin_from_end(on_road, params.ClearPointDistance)
-        discs = discs.extend(zones, params.ObstacleRemoval, 0.0, 0.0)
+        discs = discs.extend(zones_inside_road(zones, road.right, params.ObstacleRemoval), params.ObstacleRemoval,
+                             0.0, 0.0)
     return discs
+
+
+def zones_inside_road(points: np.ndarray, right: Line, radius: float) -> np.ndarray:
+    """Clearing-zone centres: each point moved left along the right border's normal until a disc of
+    `radius` around it stays left of the border's tangent there."""
+    x = points[:, 0]
+    normal = right.left_normal(x)
+    border = np.column_stack([x, right.y(x)])
+    lateral = np.einsum("ij,ij->i", points - border, normal)
+    return points + normal * np.maximum(radius - lateral, 0.0)[:, None]
 
 
 def normalize_params(params: Params) -> tuple[Params, list[str]]:

@@ -59,7 +59,7 @@ class MarkFreeSpaceNode:
             MaxCost=float(config.MaxCost), MinCost=float(config.MinCost), LeftInflation=config.LeftInflation,
             RightRemoval=config.RightRemoval, ObstacleRemoval=config.ObstacleRemoval,
             InflPointDistance=config.InflPointDistance, ClearPointDistance=config.ClearPointDistance,
-            sample_step=self.sample_step,
+            OffRoadCost=float(config.OffRoadCost), OffRoadWidth=config.OffRoadWidth, sample_step=self.sample_step,
         )
         params, warnings = core.normalize_params(params)
         for warning in warnings:
