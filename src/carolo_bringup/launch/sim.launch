@@ -29,6 +29,9 @@
     <rosparam command="load" file="$(find carolo_bringup)/config/simulator.yaml"/>
   </node>
 
+  <!-- renders a frame per camera trigger of the simulator, in its own process (a second core) -->
+  <node if="$(arg camera)" pkg="carolo_sim" type="camera_renderer" name="camera_renderer" required="true"/>
+
   <include if="$(eval odom_tf == 'ekf')" file="$(find carolo_localization)/launch/ekf.launch"/>
 
   <node if="$(arg oracle)" pkg="carolo_sim" type="oracle_driver" name="oracle_driver">

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Benchmark: the simulator alone, every sensor at full rate, a subscriber taking every message.
 
-Writes bench-results/sim.json: achieved real-time factor, ms per physics step, lidar scan and
-camera frame (compute + publish, measured inside the simulator).
+Writes bench-results/sim.json: achieved real-time factor, ms per physics step and lidar scan
+(compute + publish, measured inside the simulator), ms per camera frame (render + publish, measured
+inside the camera renderer), and the CPU both processes spend per simulated second.
 """
 from __future__ import annotations
 
@@ -25,7 +26,7 @@ WARMUP = 5.0
 def main() -> int:
     counts: dict[str, int] = {}
     stats: dict = {}
-    with LaunchSession("carolo_bringup", "sim.launch", {"real_time_factor": "0", "oracle": "true"},
+    with LaunchSession("carolo_bringup", "sim.launch", {"real_time_factor": "0", "oracle": "true", "odom_tf": "sim"},
                        Path("logs/bench_sim.log")) as sess:
         sess.wait_for_master()
         rospy.init_node("bench_sim", anonymous=True, disable_signals=True)
@@ -35,6 +36,8 @@ def main() -> int:
             rospy.Subscriber(name, typ, lambda _m, n=name: counts.__setitem__(n, counts.get(n, 0) + 1),
                              queue_size=100)
         rospy.Subscriber("/simulator/stats", String, lambda m: stats.update(json.loads(m.data)))
+        camera: list[dict] = []
+        rospy.Subscriber("/camera_renderer/stats", String, lambda m: camera.append(json.loads(m.data)))
         rospy.wait_for_message("ground_truth/odom", Odometry, timeout=60)
         while rospy.get_time() < WARMUP:
             time.sleep(0.05)
@@ -54,6 +57,10 @@ def main() -> int:
         while stats.get("sim_time", 0.0) < sim_cpu0 + SIM_SECONDS - 10 and time.monotonic() < stats_wait:
             time.sleep(0.05)
         cpu_rtf = (stats.get("sim_time", 0.0) - sim_cpu0) / max(stats.get("cpu_seconds", 0.0) - cpu0, 1e-9)
+        cam_cpu_ms = 0.0
+        if len(camera) >= 2:
+            a, b = camera[0], camera[-1]
+            cam_cpu_ms = 1000 * (b["cpu_seconds"] - a["cpu_seconds"]) / max(b["sim_time"] - a["sim_time"], 1e-9)
         received = {k: counts.get(k, 0) - c0.get(k, 0) for k in counts}
         rospy.signal_shutdown("done")
     rtf = sim / wall
@@ -63,7 +70,10 @@ def main() -> int:
         "real_time_factor": round(rtf, 2), "goal_real_time_factor": 10.0,
         "sim_seconds_per_simulator_cpu_second": round(cpu_rtf, 2),
         "ms_per_step": round(per_call.get("step", 0.0), 3), "ms_per_scan": round(per_call.get("scan", 0.0), 3),
-        "ms_per_camera_frame": round(per_call.get("camera", 0.0), 3),
+        "ms_per_camera_frame": round(camera[-1]["ms_per_frame"], 3) if camera else None,
+        "ms_per_camera_trigger": round(per_call.get("camera", 0.0), 3),
+        "simulator_cpu_ms_per_sim_second": round(1000 / cpu_rtf, 1),
+        "camera_renderer_cpu_ms_per_sim_second": round(cam_cpu_ms, 1),
         "ms_per_imu": round(per_call.get("imu", 0.0), 3), "ms_per_odometry": round(per_call.get("odom", 0.0), 3),
         "received_rates_hz": {k: round(v / sim, 2) for k, v in sorted(received.items())},
     }
@@ -71,7 +81,9 @@ def main() -> int:
                                  ("sim s per simulator CPU s", f"{cpu_rtf:.2f}"),
                                  ("ms per step", f"{result['ms_per_step']:.3f}"),
                                  ("ms per lidar scan", f"{result['ms_per_scan']:.3f}"),
-                                 ("ms per camera frame", f"{result['ms_per_camera_frame']:.3f}")])
+                                 ("ms per camera frame", f"{result['ms_per_camera_frame']}"),
+                                 ("CPU ms per sim s: simulator", f"{result['simulator_cpu_ms_per_sim_second']}"),
+                                 ("CPU ms per sim s: camera", f"{result['camera_renderer_cpu_ms_per_sim_second']}")])
     return 0
 
 

@@ -59,6 +59,8 @@ class SimulatorTest(unittest.TestCase):
         cls.tf_buffer = tf2_ros.Buffer()
         cls.tf_listener = tf2_ros.TransformListener(cls.tf_buffer)
         wait_until(lambda: cls.truth is not None, what="ground_truth/odom")
+        # the camera renderer is a node of its own: its connections come up independently
+        wait_until(lambda: cls.stamps["camera/image_raw"] and cls.stamps["camera/camera_info"], what="camera frames")
         wait_until(lambda: cls.cmd.get_num_connections() > 0, what="the simulator to subscribe cmd_vel")
 
     @classmethod

@@ -138,3 +138,27 @@ def test_obstacle_hides_the_markings_behind_it(cfg: RobotConfig, track: Track, t
     # a hidden marking point shows the box, a visible one shows the white marking
     assert not white[hidden[inside]].any()
     assert white[~hidden[inside]].mean() > 0.85
+
+
+@pytest.mark.parametrize("pitch", [1.22173, 0.9, 0.4])
+def test_sky_is_exactly_the_pixels_whose_ray_does_not_descend(cfg: RobotConfig, texture: RoadTexture,
+                                                                pitch: float) -> None:
+    """Brute force: every pixel centre's ray against the ground plane; only pixels on the horizon
+    line itself may differ."""
+    from carolo_sim.camera import SKY_GRAY
+    c = cfg.camera
+    cam = PinholeCamera(c.width, c.height, c.hfov)
+    mount = np.eye(4)
+    mount[:3, :3] = rpy_to_matrix(0, pitch, 0) @ OPTICAL
+    mount[:3, 3] = (0.18, 0, 0.6)
+    T_wc = planar(2.0, -0.45, 0.3) @ mount
+    img = CameraRenderer(cam, texture, noise_sigma=0.0).render(T_wc)
+    uu, vv = np.meshgrid(np.arange(cam.width, dtype=float), np.arange(cam.height, dtype=float))
+    rays = np.stack([uu, vv, np.ones_like(uu)], -1) @ np.linalg.inv(cam.K).T
+    down = (rays @ T_wc[:3, :3].T)[..., 2]
+    sky_analytic = down >= 0
+    sky_rendered = img[..., 0] == SKY_GRAY
+    horizon_px = np.abs(down) / np.linalg.norm(np.gradient(down), axis=0) < 1.0
+    wrong = (sky_analytic != sky_rendered) & ~horizon_px
+    assert sky_analytic.any() or pitch > 1.0
+    assert not wrong.any(), f"{wrong.sum()} pixels off the horizon line are misclassified"

@@ -111,3 +111,20 @@ def test_scenario_with_unknown_obstacle_field(tmp_path: Path) -> None:
     p.write_text("track: default\nobstacles:\n  - {s: 3, lane: right, colour: red}\n")
     with pytest.raises(CourseError, match=r"sc\.yaml: field 'obstacles\[0\]\.colour': unknown field"):
         load_scenario(str(p))
+
+
+def test_scenario_faults_parse_and_schedule(tmp_path) -> None:
+    from carolo_sim.faults import FaultSchedule
+    sc = load_scenario("lidar_stop")
+    lidar = FaultSchedule(sc.faults, "lidar")
+    assert not lidar.active(11.99) and lidar.active(12.0) and lidar.active(1e6)
+    assert not FaultSchedule(sc.faults, "camera").active(20.0)
+    dark = FaultSchedule(load_scenario("camera_dark").faults, "camera")
+    assert [dark.active(t) for t in (29.9, 30.0, 31.9, 32.0)] == [False, True, True, False]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("track: default\nfaults:\n  - {sensor: sonar, start: 1.0}\n")
+    with pytest.raises(CourseError, match=r"bad.yaml: field 'faults\[0\].sensor'"):
+        load_scenario(str(bad))
+    bad.write_text("track: default\nfaults:\n  - {sensor: lidar, start: 1.0, duration: -2}\n")
+    with pytest.raises(CourseError, match=r"faults\[0\].duration"):
+        load_scenario(str(bad))

@@ -10,9 +10,10 @@ from pathlib import Path
 import rosbag
 import rospy
 from actionlib_msgs.msg import GoalID
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PoseStamped, Twist
 from move_base_msgs.msg import MoveBaseActionGoal, MoveBaseActionResult
 from nav_msgs.msg import Odometry
+from nav_msgs.msg import Path as PathMsg
 from rosgraph_msgs.msg import Log
 from std_msgs.msg import String, UInt32
 
@@ -22,10 +23,11 @@ from carolo_msgs.msg import Contacts, Road
 
 QUEUE = 2000  # large: a dropped truth sample would be missing from both the figures and the bag
 METRIC_TYPES = {TRUTH: Odometry, CONTACTS: Contacts, ROAD: Road, STATS: String, ROSOUT: Log, MISS_COUNTER: UInt32}
-# recorded only: the navigation's low-rate context (the EKF's odometry against the truth, the goals)
+# recorded only: the navigation's context (the EKF's odometry against the truth, goals, plans, commands)
 CONTEXT_TYPES = {"/odometry/filtered": Odometry, "/move_base/goal": MoveBaseActionGoal,
                  "/move_base/result": MoveBaseActionResult, "/move_base/cancel": GoalID,
-                 "/posefinder/goal": PoseStamped, "/posefinder/method": String}
+                 "/posefinder/goal": PoseStamped, "/posefinder/method": String, "/cmd_vel": Twist,
+                 "/move_base/GlobalPlanner/plan": PathMsg, "/move_base/TebLocalPlannerROS/local_plan": PathMsg}
 
 
 class OnlineEvaluator:

@@ -109,6 +109,20 @@ def _clip_near(poly: np.ndarray, z_near: float) -> np.ndarray:
     return np.array(out)
 
 
+def _clip_half_plane(poly: np.ndarray, a: float, b: float, c: float) -> np.ndarray:
+    """Sutherland–Hodgman clip of a 2-D polygon against a·x + b·y + c >= 0."""
+    out = []
+    f = poly @ np.array([a, b]) + c
+    n = len(poly)
+    for i in range(n):
+        j = (i + 1) % n
+        if f[i] >= 0:
+            out.append(poly[i])
+        if (f[i] >= 0) != (f[j] >= 0):
+            out.append(poly[i] + f[i] / (f[i] - f[j]) * (poly[j] - poly[i]))
+    return np.array(out)
+
+
 class CameraRenderer:
     """Renders 8-bit RGB frames of the road, obstacles and the robot's own top plate."""
 
@@ -131,10 +145,6 @@ class CameraRenderer:
                 n = np.clip(n, -255, 255)
                 self._noise_bank.append((np.maximum(n, 0).astype(np.uint8),
                                          np.maximum(-n, 0).astype(np.uint8)))
-        uu, vv = np.meshgrid(np.arange(camera.width, dtype=np.float64),
-                             np.arange(camera.height, dtype=np.float64))
-        kinv = np.linalg.inv(camera.K)
-        self._rays = np.stack([uu, vv, np.ones_like(uu)], -1) @ kinv.T
 
     def ground_homography(self, T_cam_world: np.ndarray) -> np.ndarray:
         """Homography from texel coordinates to image pixels for the z = 0 plane."""
@@ -166,13 +176,17 @@ class CameraRenderer:
         return img
 
     def _mask_sky(self, gray: np.ndarray, T_world_cam: np.ndarray) -> None:
-        """Pixels whose ray does not descend to the ground show a uniform sky."""
-        rz = T_world_cam[2, :3]
+        """Pixels whose ray does not descend to the ground show a uniform sky.
+
+        The ray of pixel (u, v) descends where a·u + b·v + c < 0 (linear in u, v), so the sky is the
+        image rectangle clipped to a half-plane: one polygon fill instead of a test per pixel."""
+        a, b, c = np.linalg.inv(self.camera.K).T @ T_world_cam[2, :3]
         h, w = gray.shape
-        corners = self._rays[[0, 0, h - 1, h - 1], [0, w - 1, 0, w - 1]] @ rz
-        if np.all(corners < -1e-6):
-            return
-        gray[(self._rays @ rz) >= -1e-6] = SKY_GRAY
+        rect = np.array([[-0.5, -0.5], [w - 0.5, -0.5], [w - 0.5, h - 0.5], [-0.5, h - 0.5]])
+        poly = _clip_half_plane(rect, a, b, c + 1e-6)
+        if len(poly) >= 3:
+            pts = np.round(poly * (1 << FILL_SHIFT)).astype(np.int32)
+            cv2.fillPoly(gray, [pts], SKY_GRAY, lineType=cv2.LINE_8, shift=FILL_SHIFT)
 
     def _fill_world_polygon(self, img: np.ndarray, T_cam_world: np.ndarray, poly_world: np.ndarray,
                             color: np.ndarray) -> None:

@@ -147,3 +147,20 @@ def load_robot_config(path: str | Path) -> RobotConfig:
     except yaml.YAMLError as e:
         raise ValueError(f"{p}: malformed YAML: {e}") from e
     return parse_robot_config(data, str(p))
+
+
+def merge(base: dict, over: dict) -> dict:
+    """`over` merged into `base`, recursively for nested mappings."""
+    out = dict(base)
+    for k, v in over.items():
+        out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out
+
+
+def resolve_robot_config(path: str, overrides: dict[str, Any]) -> RobotConfig:
+    """The robot config file (validated with file and field names) with `overrides` applied."""
+    base: dict = {}
+    if path:
+        load_robot_config(path)
+        base = yaml.safe_load(Path(path).read_text()) or {}
+    return parse_robot_config(merge(base, overrides), path or "<defaults>")

@@ -4,20 +4,19 @@ from __future__ import annotations
 import math
 import threading
 import time
-from typing import Any
 
 import numpy as np
 import rospy
-from carolo_sim.camera import CameraRenderer, PinholeCamera, RoadTexture
-from carolo_sim.config import RobotConfig, load_robot_config, parse_robot_config
+from carolo_sim.config import RobotConfig, resolve_robot_config
+from carolo_sim.faults import SENSORS, FaultSchedule
 from carolo_sim.geometry import matrix_to_quat, yaw_to_quat
 from carolo_sim.scheduler import RateSchedule
 from carolo_sim.track import Scenario, load_scenario
 from carolo_sim.world import SimWorld
-from geometry_msgs.msg import Point, TransformStamped, Twist
+from geometry_msgs.msg import Point, Pose, PoseArray, TransformStamped, Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import CameraInfo, Image, Imu, JointState, LaserScan
+from sensor_msgs.msg import CameraInfo, Imu, JointState, LaserScan
 from std_msgs.msg import ColorRGBA, Float64, String
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker, MarkerArray
@@ -27,15 +26,30 @@ from carolo_msgs.msg import Contact, Contacts
 RTF_LOG_PERIOD = 10.0  # s of sim time between achieved real-time-factor reports
 
 
-def merge(base: dict, over: dict) -> dict:
-    out = dict(base)
-    for k, v in over.items():
-        out[k] = merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
-    return out
-
-
 def stamp(t: float) -> rospy.Time:
     return rospy.Time.from_sec(t)
+
+
+def drop_own_clock_subscription() -> None:
+    """Nodes driven by the simulator's clock set their rospy time themselves: receiving /clock over
+    TCP costs the publisher a socket write and this process a thread wake-up per tick."""
+    from rospy.impl import simtime
+    sub = getattr(simtime, "_clock_sub", None)
+    if sub is not None:
+        sub.unregister()
+        simtime._clock_sub = None
+
+
+def set_own_time(now: rospy.Time) -> None:
+    rospy.rostime._set_rostime(now)
+
+
+def pose_msg(T: np.ndarray) -> Pose:
+    p = Pose()
+    p.position.x, p.position.y, p.position.z = T[:3, 3]
+    o = p.orientation
+    o.x, o.y, o.z, o.w = matrix_to_quat(T[:3, :3])
+    return p
 
 
 class SimulatorNode:
@@ -56,15 +70,23 @@ class SimulatorNode:
         if not 0.0005 <= dt <= 0.02:
             raise ValueError(f"~physics_dt must be within [0.0005, 0.02] s, got {dt}")
         self.scenario: Scenario = load_scenario(scenario_ref)
-        self.cfg: RobotConfig = self._config(config_path, overrides)
+        self.cfg: RobotConfig = resolve_robot_config(config_path, overrides)
         urdf = rospy.get_param("robot_description", "")
         if not urdf:
             raise ValueError("parameter 'robot_description' is empty: launch carolo_description first")
         self.world = SimWorld(self.scenario, self.cfg, urdf, seed=seed, dt=dt)
         self.lock = threading.Lock()
-        self._setup_camera(seed)
+        self.faults = {k: FaultSchedule(self.scenario.faults, k) for k in SENSORS}
         self._setup_publishers()
         rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=5, tcp_nodelay=True)
+        # the camera renderer acknowledges each frame with its camera_info; the simulation runs ahead of
+        # a frame by at most one camera period, so a slow renderer slows the simulation instead of
+        # dropping frames
+        self.frame_done = threading.Condition()
+        self.last_trigger = self.last_frame = -1.0
+        self.camera_ack_timeout = float(rospy.get_param("~camera_ack_timeout", 2.0))
+        self.sub_frames = rospy.Subscriber("camera/camera_info", CameraInfo, self._on_frame, queue_size=2,
+                                           tcp_nodelay=True)
         c = self.cfg
         self.sched = {
             "clock": RateSchedule(float(rospy.get_param("~clock_rate", 200.0))),
@@ -92,38 +114,6 @@ class SimulatorNode:
         }
         self.cost = {k: [0, 0.0] for k in ("step", "scan", "camera", "imu", "odom", "ground_truth")}
 
-    @staticmethod
-    def _config(path: str, overrides: dict[str, Any]) -> RobotConfig:
-        base = {}
-        if path:
-            import yaml
-            try:
-                with open(path) as f:
-                    base = yaml.safe_load(f) or {}
-            except FileNotFoundError as e:
-                raise ValueError(f"~robot_config: file not found: {path}") from e
-            load_robot_config(path)  # validates with file/field names
-        return parse_robot_config(merge(base, overrides), path or "<defaults>")
-
-    def _setup_camera(self, seed: int) -> None:
-        c, g = self.cfg.camera, self.cfg.geometry
-        self.pinhole = PinholeCamera(c.width, c.height, c.hfov)
-        self.renderer = None
-        if self.camera_enabled:
-            tex = RoadTexture(self.scenario.track, c.texture_resolution)
-            self.renderer = CameraRenderer(self.pinhole, tex, c.noise_sigma, seed + 1, g.base_radius,
-                                           g.base_z + g.base_height)
-        K = self.pinhole.K
-        info = CameraInfo()
-        info.header.frame_id = "camera_optical_frame"
-        info.width, info.height = c.width, c.height
-        info.distortion_model = "plumb_bob"
-        info.D = [0.0] * 5
-        info.K = K.flatten().tolist()
-        info.R = [1.0, 0, 0, 0, 1.0, 0, 0, 0, 1.0]
-        info.P = [K[0, 0], 0, K[0, 2], 0, 0, K[1, 1], K[1, 2], 0, 0, 0, 1, 0]
-        self.camera_info = info
-
     def _setup_publishers(self) -> None:
         sync = bool(rospy.get_param("~synchronous_publishing", True))
 
@@ -136,8 +126,7 @@ class SimulatorNode:
 
         self.pub_clock = pub("/clock", Clock, 20)
         self.pub_scan = pub("scan", LaserScan)
-        self.pub_image = pub("camera/image_raw", Image, 2)
-        self.pub_info = pub("camera/camera_info", CameraInfo)
+        self.pub_camera_trigger = pub("~camera_trigger", PoseArray, 2)
         self.pub_imu = pub("imu/data", Imu, 20)
         self.pub_odom = pub("encoder_odom", Odometry, 10)
         self.pub_joints = pub("joint_states", JointState, 10)
@@ -199,15 +188,20 @@ class SimulatorNode:
     def _publish_due(self, t: float) -> None:
         s = self.sched
         if s["clock"].due(t):
-            self.pub_clock.publish(Clock(clock=stamp(t)))
-        for key, cost_key, publish in (("odom", "odom", self._publish_odometry), ("imu", "imu", self._publish_imu),
-                                       ("gt", "ground_truth", self._publish_ground_truth),
-                                       ("scan", "scan", self._publish_scan)):
+            now = stamp(t)
+            self.pub_clock.publish(Clock(clock=now))
+            set_own_time(now)
+        for key, cost_key, fault, publish in (("odom", "odom", "encoder", self._publish_odometry),
+                                              ("imu", "imu", "imu", self._publish_imu),
+                                              ("gt", "ground_truth", None, self._publish_ground_truth),
+                                              ("scan", "scan", "lidar", self._publish_scan)):
             if s[key].due(t):
+                if fault is not None and self.faults[fault].active(t):
+                    continue
                 c0 = time.perf_counter()
                 publish(t)
                 self._account(cost_key, c0)
-        if s["camera"].due(t) and self.renderer is not None:
+        if s["camera"].due(t) and self.camera_enabled:
             c0 = time.perf_counter()
             if self._publish_camera(t):
                 self._account("camera", c0)
@@ -227,22 +221,32 @@ class SimulatorNode:
         msg.ranges = self.world.scan().astype(np.float32).tolist()
         self.pub_scan.publish(msg)
 
+    def _on_frame(self, msg: CameraInfo) -> None:
+        with self.frame_done:
+            self.last_frame = max(self.last_frame, msg.header.stamp.to_sec())
+            self.frame_done.notify_all()
+
+    def _wait_for_last_frame(self) -> None:
+        if self.sub_frames.get_num_connections() == 0:
+            return
+        with self.frame_done:
+            if not self.frame_done.wait_for(lambda: self.last_frame >= self.last_trigger - 1e-6,
+                                            timeout=self.camera_ack_timeout):
+                rospy.logwarn_throttle(10.0, f"simulator: camera frame of t={self.last_trigger:.3f} s not rendered "
+                                             f"within {self.camera_ack_timeout} s (wall); not waiting for it")
+
     def _publish_camera(self, t: float) -> bool:
-        if self.pub_image.get_num_connections() == 0 and self.pub_info.get_num_connections() == 0:
+        """The exposure pose for carolo_sim/camera_renderer, which renders and publishes the frame."""
+        if self.pub_camera_trigger.get_num_connections() == 0:
             return False
+        self._wait_for_last_frame()
         w = self.world
-        img = self.renderer.render(w.link_pose("camera_optical_frame"), w.footprint_pose(),
-                                   self.scenario.obstacles)
-        msg = Image()
+        msg = PoseArray()
         msg.header.stamp = stamp(t)
-        msg.header.frame_id = "camera_optical_frame"
-        msg.height, msg.width = img.shape[:2]
-        msg.encoding = "rgb8"
-        msg.step = img.shape[1] * 3
-        msg.data = img.tobytes()
-        self.pub_image.publish(msg)
-        self.camera_info.header.stamp = msg.header.stamp
-        self.pub_info.publish(self.camera_info)
+        msg.header.frame_id = "world"
+        msg.poses = [pose_msg(w.link_pose("camera_optical_frame")), pose_msg(w.footprint_pose())]
+        self.pub_camera_trigger.publish(msg)
+        self.last_trigger = t
         return True
 
     def _publish_imu(self, t: float) -> None:
@@ -354,6 +358,7 @@ class SimulatorNode:
 
 def main() -> None:
     rospy.init_node("simulator")
+    drop_own_clock_subscription()
     try:
         node = SimulatorNode()
     except ValueError as e:

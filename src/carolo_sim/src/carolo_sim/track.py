@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 import yaml
+from carolo_sim.faults import SENSORS, Fault
 
 PKG_DIR = Path(__file__).resolve().parents[2]
 TRACK_DIR = PKG_DIR / "tracks"
@@ -22,7 +23,7 @@ CLOSURE_POS_TOL = 0.01  # m
 CLOSURE_YAW_TOL = math.radians(0.5)
 
 TRACK_FIELDS = {"name", "lane_width", "marking_width", "middle_dash", "closed", "segments"}
-SCENARIO_FIELDS = {"track", "robot", "obstacles", "name", "description"}
+SCENARIO_FIELDS = {"track", "robot", "obstacles", "name", "description", "faults"}
 OBSTACLE_FIELDS = {"s", "lane", "length", "width", "height", "offset"}
 LANES = {"right": -1.0, "left": 1.0}
 
@@ -185,6 +186,7 @@ class Scenario:
     robot_offset: float
     obstacles: list[Obstacle] = field(default_factory=list)
     source: str = ""
+    faults: list[Fault] = field(default_factory=list)
 
     def start_pose(self) -> tuple[float, float, float]:
         off = self.track.lane_offset(self.robot_lane) + self.robot_offset
@@ -328,7 +330,29 @@ def parse_scenario(data: dict, src: str, base_dir: Path) -> Scenario:
         x, y, yaw = track.pose_at(o.s, track.lane_offset(o.lane) + o.offset)
         o.x, o.y, o.yaw = float(x[0]), float(y[0]), float(yaw[0])
         obstacles.append(o)
-    return Scenario(str(data.get("name", Path(src).stem)), track, robot_s, lane, robot_off, obstacles, src)
+    faults = _parse_faults(src, data.get("faults", []) or [])
+    return Scenario(str(data.get("name", Path(src).stem)), track, robot_s, lane, robot_off, obstacles, src, faults)
+
+
+def _parse_faults(src: str, items: Any) -> list[Fault]:
+    if not isinstance(items, list):
+        raise _err(src, "faults", f"expected a list, got {items!r}")
+    out = []
+    for i, f in enumerate(items):
+        where = f"faults[{i}]"
+        if not isinstance(f, dict):
+            raise _err(src, where, f"expected a mapping, got {f!r}")
+        unknown = set(f) - {"sensor", "start", "duration"}
+        if unknown:
+            raise _err(src, f"{where}.{sorted(unknown)[0]}", "unknown field (known: duration, sensor, start)")
+        if f.get("sensor") not in SENSORS:
+            raise _err(src, f"{where}.sensor", f"expected one of {', '.join(SENSORS)}, got {f.get('sensor')!r}")
+        if "start" not in f:
+            raise _err(src, f"{where}.start", "missing")
+        start = _number(src, f"{where}.start", f["start"], positive=False)
+        duration = _number(src, f"{where}.duration", f["duration"]) if "duration" in f else math.inf
+        out.append(Fault(f["sensor"], start, duration))
+    return out
 
 
 def load_scenario(name_or_path: str) -> Scenario:
