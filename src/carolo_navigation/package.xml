@@ -24,6 +24,8 @@
   <depend>carolo_teb_planner</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>actionlib_msgs</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
 </package>

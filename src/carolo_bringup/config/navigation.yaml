@@ -80,7 +80,8 @@ global_costmap:
   obstacle_layer:
     observation_sources: scan road
     scan: {topic: scan_filtered, data_type: LaserScan, marking: true, clearing: true, inf_is_valid: true,
-           obstacle_range: 3.5, raytrace_range: 4.5, min_obstacle_height: -1.0, max_obstacle_height: 2.0}
+           obstacle_range: 3.5, raytrace_range: 4.5, min_obstacle_height: -1.0, max_obstacle_height: 2.0,
+           expected_update_rate: 0.5}
     road: {topic: NavPointData, data_type: PointCloud2, marking: true, clearing: false,
            obstacle_range: 4.5, min_obstacle_height: -1.0, max_obstacle_height: 2.0}
   inflation_layer: {inflation_radius: 0.4, cost_scaling_factor: 5.0}
@@ -103,7 +104,8 @@ local_costmap:
   obstacle_layer:
     observation_sources: scan road
     scan: {topic: scan_filtered, data_type: LaserScan, marking: true, clearing: true, inf_is_valid: true,
-           obstacle_range: 3.5, raytrace_range: 4.5, min_obstacle_height: -1.0, max_obstacle_height: 2.0}
+           obstacle_range: 3.5, raytrace_range: 4.5, min_obstacle_height: -1.0, max_obstacle_height: 2.0,
+           expected_update_rate: 0.5}
     road: {topic: NavPointData, data_type: PointCloud2, marking: true, clearing: false,
            obstacle_range: 4.5, min_obstacle_height: -1.0, max_obstacle_height: 2.0}
   inflation_layer: {inflation_radius: 0.05, cost_scaling_factor: 10.0}

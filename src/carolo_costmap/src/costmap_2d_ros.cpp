@@ -7,8 +7,11 @@
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace carolo_costmap
 {
@@ -67,6 +70,7 @@ Costmap2DROS::Costmap2DROS(const std::string& name, tf2_ros::Buffer& tf)
   // Layers sized and told the footprint after they all exist, as costmap_2d does.
   layered_costmap_->resizeMap(cells_x, cells_y, resolution, origin_x, origin_y);
   layered_costmap_->setFootprint(padded_footprint_);
+  loadSensorRates();
 
   publisher_.reset(
       new Costmap2DPublisher(&private_nh_, layered_costmap_->getCostmap(), global_frame_, "costmap",
@@ -235,8 +239,8 @@ void Costmap2DROS::mapUpdateLoop()
   while (!shutdown_ && ros::ok())
   {
     const auto wall_start = std::chrono::steady_clock::now();
-    if (!stopped_)
-      updateMap();
+    if (!stopped_ && updateMap())
+      warnIfNotCurrent();
     const ros::Time now = ros::Time::now();
     if (next_publish - now > publish_period * 2.0)
       next_publish = now;  // the clock jumped back
@@ -262,6 +266,80 @@ void Costmap2DROS::mapUpdateLoop()
     if (next_cycle - end > period * 2.0)
       next_cycle = end + period;  // the clock jumped back
     wait_until(next_cycle);
+  }
+}
+
+void Costmap2DROS::loadSensorRates()
+{
+  for (const auto& plugin : *layered_costmap_->getPlugins())
+  {
+    const ros::NodeHandle layer_nh("~/" + plugin->getName());
+    std::string sources;
+    if (!layer_nh.getParam("observation_sources", sources))
+      continue;
+    std::istringstream names(sources);
+    std::string source;
+    while (names >> source)
+    {
+      const ros::NodeHandle source_nh(layer_nh, source);
+      std::string topic = source;
+      source_nh.getParam("topic", topic);
+      double rate = 0.0;  // the layer itself rejects invalid values
+      source_nh.getParam("expected_update_rate", rate);
+      if (std::isfinite(rate) && rate > 0.0)
+        sensor_rates_[plugin->getName()].push_back(SensorRate{ topic, rate });
+    }
+  }
+}
+
+void Costmap2DROS::warnIfNotCurrent()
+{
+  // Only the layers' own flags are read here (set by their updateBounds in this thread), so the
+  // navigator's isCurrent() calls from its thread are unaffected.
+  const ros::Time now = ros::Time::now();
+  std::ostringstream stale;
+  for (const auto& plugin : *layered_costmap_->getPlugins())
+  {
+    const std::string& layer = plugin->getName();
+    if (!plugin->isEnabled() || plugin->isCurrent())
+    {
+      const auto it = stale_since_.find(layer);
+      if (it != stale_since_.end())
+      {
+        ROS_INFO("%s: layer %s is current again after %.2f s", name_.c_str(), layer.c_str(), (now - it->second).toSec());
+        stale_since_.erase(it);
+      }
+      continue;
+    }
+    const ros::Time since = stale_since_.emplace(layer, now).first->second;
+    const auto rates = sensor_rates_.find(layer);
+    if (rates == sensor_rates_.end())
+    {
+      stale << " Layer " << layer << " is not current.";
+      continue;
+    }
+    // The layer is stale when one of its rated sources is; which one is not visible from here, so
+    // all are named (costmap_2d's message, with a lower bound on the age: stale since `since`).
+    std::ostringstream topics, periods;
+    for (size_t i = 0; i < rates->second.size(); ++i)
+    {
+      topics << (i ? " or " : "") << rates->second[i].topic;
+      periods << (i ? " / " : "") << std::fixed << std::setprecision(2) << rates->second[i].expected_update_rate;
+    }
+    double longest = 0.0;
+    for (const auto& r : rates->second)
+      longest = std::max(longest, r.expected_update_rate);
+    stale << " The " << topics.str() << " observation buffer has not been updated for at least " << std::fixed
+          << std::setprecision(2) << (now - since).toSec() + (rates->second.size() == 1 ? longest : 0.0)
+          << " seconds, and it should be updated every " << periods.str() << " seconds (layer " << layer << ").";
+  }
+  if (stale.str().empty())
+    return;
+  // Throttled per costmap (a ROS_WARN_THROTTLE call site would be shared by all costmaps of the node).
+  if (last_stale_warning_.isZero() || now < last_stale_warning_ || (now - last_stale_warning_).toSec() >= 1.0)
+  {
+    ROS_WARN("%s:%s", name_.c_str(), stale.str().c_str());
+    last_stale_warning_ = now;
   }
 }
 

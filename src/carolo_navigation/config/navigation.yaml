@@ -53,6 +53,8 @@ TebLocalPlannerROS:
   no_inner_iterations: 5
   no_outer_iterations: 4
 
+# expected_update_rate (s) on the scan sources: the 10 Hz lidar is stale after 0.5 s (5 scans) and
+# the navigator then brakes to a stop within acc_lim_x/acc_lim_theta until scans arrive again.
 global_costmap:
   global_frame: odom
   robot_base_frame: base_footprint
@@ -71,7 +73,8 @@ global_costmap:
   obstacle_layer:
     observation_sources: scan
     scan: {topic: scan_filtered, data_type: LaserScan, marking: true, clearing: true, inf_is_valid: true,
-           obstacle_range: 3.5, raytrace_range: 4.5, min_obstacle_height: -1.0, max_obstacle_height: 2.0}
+           obstacle_range: 3.5, raytrace_range: 4.5, min_obstacle_height: -1.0, max_obstacle_height: 2.0,
+           expected_update_rate: 0.5}
   inflation_layer: {inflation_radius: 0.05, cost_scaling_factor: 10.0}
 
 local_costmap:
@@ -92,5 +95,6 @@ local_costmap:
   obstacle_layer:
     observation_sources: scan
     scan: {topic: scan_filtered, data_type: LaserScan, marking: true, clearing: true, inf_is_valid: true,
-           obstacle_range: 3.5, raytrace_range: 4.5, min_obstacle_height: -1.0, max_obstacle_height: 2.0}
+           obstacle_range: 3.5, raytrace_range: 4.5, min_obstacle_height: -1.0, max_obstacle_height: 2.0,
+           expected_update_rate: 0.5}
   inflation_layer: {inflation_radius: 0.05, cost_scaling_factor: 10.0}

@@ -245,6 +245,33 @@ bool MoveBase::executeCycle() {
   move_base_msgs::MoveBaseFeedback feedback;
   if (global_costmap_->getRobotPose(feedback.base_position)) server_->publishFeedback(feedback);
 
+  // Never drive blind (move_base's check, extended to the global costmap the plans come from): with a
+  // sensor source older than its expected_update_rate the local planner is not asked, the robot brakes
+  // within the acceleration limits, and the goal stays active. The outage does not count towards the
+  // patience timers; driving resumes as soon as the data is current again.
+  const bool local_current = local_costmap_->isCurrent();
+  const bool global_current = global_costmap_->isCurrent();
+  if (!local_current || !global_current) {
+    ROS_WARN_THROTTLE(1.0,
+                      "move_base: Sensor data is out of date, we're not going to allow commanding of the base for "
+                      "safety (%s not current); braking",
+                      !local_current ? (!global_current ? "local_costmap and global_costmap" : "local_costmap")
+                                     : "global_costmap");
+    if (!sensor_outage_) ROS_WARN("move_base: sensor data out of date; braking to a stop, the goal stays active");
+    sensor_outage_ = true;
+    publishBrake();
+    last_valid_control_ = now;
+    {
+      std::lock_guard<std::mutex> lock(planner_mutex_);
+      last_valid_plan_ = now;
+    }
+    return false;
+  }
+  if (sensor_outage_) {
+    ROS_INFO("move_base: sensor data current again; resuming");
+    sensor_outage_ = false;
+  }
+
   bool plan_failed = false;
   {
     std::lock_guard<std::mutex> lock(planner_mutex_);

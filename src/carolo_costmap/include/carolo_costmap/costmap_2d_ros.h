@@ -10,6 +10,7 @@
 #include <tf2_ros/buffer.h>
 
 #include <atomic>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -86,6 +87,10 @@ private:
   void mapUpdateLoop();
   void publishFootprint();
   bool clearCostmapsService(std_srvs::Empty::Request& req, std_srvs::Empty::Response& resp);
+  /** Reads ~/<layer>/observation_sources and their topic / expected_update_rate, for the warnings below. */
+  void loadSensorRates();
+  /** Update thread: a throttled warning naming the sources of every layer that is not current. */
+  void warnIfNotCurrent();
 
   std::string name_;
   tf2_ros::Buffer& tf_;
@@ -112,6 +117,16 @@ private:
   mutable std::mutex pose_mutex_;
   geometry_msgs::PoseStamped last_pose_;
   bool have_pose_;
+
+  /** A sensor source with expected_update_rate > 0 of one layer (for the staleness warning). */
+  struct SensorRate
+  {
+    std::string topic;
+    double expected_update_rate;
+  };
+  std::map<std::string, std::vector<SensorRate> > sensor_rates_;  // by layer name
+  std::map<std::string, ros::Time> stale_since_;                    // layers seen not current, since when
+  ros::Time last_stale_warning_;
 };
 }  // namespace carolo_costmap
 

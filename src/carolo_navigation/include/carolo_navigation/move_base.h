@@ -90,6 +90,7 @@ class MoveBase {
   ros::Time last_valid_control_;
   Twist2D last_cmd_;
   bool have_plan_ = false;
+  bool sensor_outage_ = false;  // a costmap was not current in the last cycle
   std::string finish_message_;
 };
 
