@@ -22,6 +22,7 @@
   <depend>carolo_nav_core</depend>
   <depend>carolo_global_planner</depend>
   <depend>carolo_teb_planner</depend>
+  <test_depend>carolo_bringup</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>actionlib_msgs</test_depend>

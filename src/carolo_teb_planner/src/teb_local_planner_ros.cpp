@@ -1,4 +1,5 @@
 #include "carolo_teb_planner/teb_local_planner_ros.h"
+#include "carolo_teb_planner/goal_approach.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -216,11 +217,17 @@ bool TebLocalPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel) 
   const Velocity vel = robotVelocity();
   const TebConfig& c = planner_->config();
   const Pose2D& goal = plan_.back();
-  if (std::hypot(goal.x - pose.x, goal.y - pose.y) <= c.xy_goal_tolerance &&
-      std::abs(std::atan2(std::sin(goal.theta - pose.theta), std::cos(goal.theta - pose.theta))) <=
-          c.yaw_goal_tolerance) {
-    goal_reached_ = true;
-    last_cmd_ = Velocity();
+  const double yaw_error = std::atan2(std::sin(goal.theta - pose.theta), std::cos(goal.theta - pose.theta));
+  if (std::hypot(goal.x - pose.x, goal.y - pose.y) <= c.xy_goal_tolerance) {
+    // a car-like robot cannot turn on the spot: its position is what it can reach
+    if (std::abs(yaw_error) <= c.yaw_goal_tolerance || c.cmd_angle_instead_rotvel) {
+      goal_reached_ = true;
+      last_cmd_ = Velocity();
+      return true;
+    }
+    last_cmd_ = turnOnTheSpot(c, yaw_error, last_cmd_, control_period_);
+    cmd_vel.linear.x = last_cmd_.v;
+    cmd_vel.angular.z = last_cmd_.omega;
     return true;
   }
   carolo_costmap::snapshotCostmap(*costmap_ros_->getCostmap(), snapshot_);
