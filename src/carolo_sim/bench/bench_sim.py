@@ -72,6 +72,9 @@ def main() -> int:
         "ms_per_step": round(per_call.get("step", 0.0), 3), "ms_per_scan": round(per_call.get("scan", 0.0), 3),
         "ms_per_camera_frame": round(camera[-1]["ms_per_frame"], 3) if camera else None,
         "ms_per_camera_trigger": round(per_call.get("camera", 0.0), 3),
+        "simulator_waits_for_camera_ms_per_sim_second": round(
+            per_call.get("camera_wait", 0.0) * stats.get("calls", {}).get("camera_wait", 0)
+            / max(stats.get("sim_time", 1.0), 1e-9), 1),
         "simulator_cpu_ms_per_sim_second": round(1000 / cpu_rtf, 1),
         "camera_renderer_cpu_ms_per_sim_second": round(cam_cpu_ms, 1),
         "ms_per_imu": round(per_call.get("imu", 0.0), 3), "ms_per_odometry": round(per_call.get("odom", 0.0), 3),

@@ -60,12 +60,14 @@ class CameraNode:
                                        c.noise_sigma, seed + 1, g.base_radius, g.base_z + g.base_height)
         self.dark = np.zeros((c.height, c.width, 3), np.uint8)
         self.info = camera_info_msg(self.pinhole)
+        # synchronous: a slow reader throttles the camera (and through its acknowledgements the
+        # simulation) instead of losing frames
         self.pub_image = rospy.Publisher("camera/image_raw", Image, queue_size=None, tcp_nodelay=True)
         self.pub_info = rospy.Publisher("camera/camera_info", CameraInfo, queue_size=None, tcp_nodelay=True)
         self.pub_stats = rospy.Publisher("~stats", String, queue_size=1, latch=True)
         self.frames, self.busy_s = 0, 0.0
         self.lock = threading.Lock()
-        rospy.Subscriber(f"{sim}/camera_trigger", PoseArray, self.on_trigger, queue_size=2, tcp_nodelay=True)
+        rospy.Subscriber(f"{sim}/camera_trigger", PoseArray, self.on_trigger, queue_size=10, tcp_nodelay=True)
 
     def on_trigger(self, msg: PoseArray) -> None:
         if len(msg.poses) != 2:

@@ -1,6 +1,7 @@
 """ROS glue of the simulator: parameters in, sensor topics, /clock, tf and ground truth out."""
 from __future__ import annotations
 
+import collections
 import math
 import threading
 import time
@@ -80,10 +81,11 @@ class SimulatorNode:
         self._setup_publishers()
         rospy.Subscriber("cmd_vel", Twist, self._on_cmd_vel, queue_size=5, tcp_nodelay=True)
         # the camera renderer acknowledges each frame with its camera_info; the simulation runs ahead of
-        # a frame by at most one camera period, so a slow renderer slows the simulation instead of
+        # a frame by at most two camera periods, so a slow renderer slows the simulation instead of
         # dropping frames
         self.frame_done = threading.Condition()
-        self.last_trigger = self.last_frame = -1.0
+        self.triggers: collections.deque[float] = collections.deque(maxlen=2)
+        self.last_frame = -1.0
         self.camera_ack_timeout = float(rospy.get_param("~camera_ack_timeout", 2.0))
         self.sub_frames = rospy.Subscriber("camera/camera_info", CameraInfo, self._on_frame, queue_size=2,
                                            tcp_nodelay=True)
@@ -112,7 +114,7 @@ class SimulatorNode:
             "odom_pose": diag([0.01, 0.01, 1e6, 1e6, 1e6, 0.05]),
             "odom_twist": diag([0.001, 0.001, 1e6, 1e6, 1e6, 0.01]),
         }
-        self.cost = {k: [0, 0.0] for k in ("step", "scan", "camera", "imu", "odom", "ground_truth")}
+        self.cost = {k: [0, 0.0] for k in ("step", "scan", "camera", "camera_wait", "imu", "odom", "ground_truth")}
 
     def _setup_publishers(self) -> None:
         sync = bool(rospy.get_param("~synchronous_publishing", True))
@@ -146,8 +148,20 @@ class SimulatorNode:
             self.world.command(v, w)
 
     # -- main loop --------------------------------------------------------------------------
+    def _wait_for_camera(self, timeout: float) -> None:
+        """Time starts once the camera renderer is connected, so frames exist from t = 0."""
+        deadline = time.monotonic() + timeout
+        while not rospy.is_shutdown() and time.monotonic() < deadline:
+            if self.pub_camera_trigger.get_num_connections() > 0 and self.sub_frames.get_num_connections() > 0:
+                return
+            time.sleep(0.01)
+        if not rospy.is_shutdown():
+            rospy.logwarn(f"simulator: no camera renderer connected within {timeout} s (wall); starting without it")
+
     def run(self) -> None:
         self.pub_course.publish(self.course_markers())
+        if self.camera_enabled:
+            self._wait_for_camera(float(rospy.get_param("~camera_connect_timeout", 30.0)))
         w = self.world
         wall0 = time.monotonic()
         log_wall, log_sim = wall0, 0.0
@@ -226,27 +240,30 @@ class SimulatorNode:
             self.last_frame = max(self.last_frame, msg.header.stamp.to_sec())
             self.frame_done.notify_all()
 
-    def _wait_for_last_frame(self) -> None:
-        if self.sub_frames.get_num_connections() == 0:
+    def _wait_for_frames(self) -> None:
+        """Until the frame before the last trigger is out (two in flight at most)."""
+        if self.sub_frames.get_num_connections() == 0 or len(self.triggers) < self.triggers.maxlen:
             return
+        oldest = self.triggers[0]
+        c0 = time.perf_counter()
         with self.frame_done:
-            if not self.frame_done.wait_for(lambda: self.last_frame >= self.last_trigger - 1e-6,
-                                            timeout=self.camera_ack_timeout):
-                rospy.logwarn_throttle(10.0, f"simulator: camera frame of t={self.last_trigger:.3f} s not rendered "
+            if not self.frame_done.wait_for(lambda: self.last_frame >= oldest - 1e-6, timeout=self.camera_ack_timeout):
+                rospy.logwarn_throttle(10.0, f"simulator: camera frame of t={oldest:.3f} s not rendered "
                                              f"within {self.camera_ack_timeout} s (wall); not waiting for it")
+        self._account("camera_wait", c0)
 
     def _publish_camera(self, t: float) -> bool:
         """The exposure pose for carolo_sim/camera_renderer, which renders and publishes the frame."""
         if self.pub_camera_trigger.get_num_connections() == 0:
             return False
-        self._wait_for_last_frame()
+        self._wait_for_frames()
         w = self.world
         msg = PoseArray()
         msg.header.stamp = stamp(t)
         msg.header.frame_id = "world"
         msg.poses = [pose_msg(w.link_pose("camera_optical_frame")), pose_msg(w.footprint_pose())]
         self.pub_camera_trigger.publish(msg)
-        self.last_trigger = t
+        self.triggers.append(t)
         return True
 
     def _publish_imu(self, t: float) -> None:
