@@ -16,7 +16,7 @@ build: bootstrap
 	@bash tools/build.sh
 
 # the whole stack in closed loop, headless, as fast as the machine keeps its rates; prints the metrics
-RTF ?= 1.5
+RTF ?= 2.0
 sim: build
 	@bash tools/run.sh rosrun carolo_eval run_scenario $(SCENARIO) --laps $(LAPS) --rtf $(RTF) --out logs/sim
 

@@ -23,10 +23,13 @@ from carolo_bringup.session import LaunchSession
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Log
 
+from carolo_msgs.msg import Road
+
 SIM_SECONDS = 30.0
 WARMUP = 8.0
 TARGETS = [1.5, 2.0, 3.0, 0.0]  # 0 = as fast as possible
 TICKS = os.sysconf("SC_CLK_TCK")
+CAMERA_RATE = 30.0
 
 
 def node_pids() -> dict[str, int]:
@@ -62,12 +65,14 @@ def run(target: float) -> dict:
                 misses[0] += 1
 
         rospy.Subscriber("/rosout_agg", Log, on_log, queue_size=100)
+        roads = [0]
+        rospy.Subscriber("roadDetection/road", Road, lambda _m: roads.__setitem__(0, roads[0] + 1), queue_size=100)
         rospy.wait_for_message("ground_truth/odom", Odometry, timeout=120)
         while rospy.get_time() < WARMUP and sess.alive():
             time.sleep(0.05)
         pids = node_pids()
         cpu0 = {n: cpu_seconds(p) for n, p in pids.items()}
-        misses[0] = 0
+        misses[0] = roads[0] = 0
         t0, w0 = rospy.get_time(), time.monotonic()
         while rospy.get_time() - t0 < SIM_SECONDS and sess.alive():
             time.sleep(0.05)
@@ -75,6 +80,7 @@ def run(target: float) -> dict:
         share = {n.lstrip("/"): round((cpu_seconds(p) - cpu0[n]) / wall, 3) for n, p in pids.items()}
         rospy.signal_shutdown("done")
     return {"target": target, "achieved": round(sim / wall, 2), "controller_rate_misses": misses[0],
+            "road_rate_hz": round(roads[0] / sim, 2),
             "cpu_share_of_one_core": dict(sorted(share.items(), key=lambda kv: -kv[1]))}
 
 
@@ -88,9 +94,11 @@ def main() -> int:
             return 1
         r = json.loads(out.stdout.strip().splitlines()[-1])
         runs.append(r)
-        print(f"target {target or 'max'}: achieved {r['achieved']}x, {r['controller_rate_misses']} misses",
-              flush=True)
-    ok = [r for r in runs if r["controller_rate_misses"] == 0 and r["achieved"] >= 0.95 * (r["target"] or 0)]
+        print(f"target {target or 'max'}: achieved {r['achieved']}x, {r['controller_rate_misses']} misses, "
+              f"road {r['road_rate_hz']} Hz", flush=True)
+    # kept its rates: no controller miss, and road detection took (nearly) every camera frame
+    ok = [r for r in runs if r["controller_rate_misses"] == 0 and r["achieved"] >= 0.95 * (r["target"] or 0)
+          and r["road_rate_hz"] >= 0.95 * CAMERA_RATE]
     achievable = max((r["achieved"] for r in ok), default=0.0)
     result = {"benchmark": "stack", "machine": machine(), "sim_seconds_per_run": SIM_SECONDS,
               "achievable_real_time_factor": achievable, "goal_real_time_factor": 2.0, "runs": runs}
