@@ -2,6 +2,7 @@
 """Integration tests of the simulator node in sim time (run by sim_ros.test)."""
 from __future__ import annotations
 
+import json
 import math
 import threading
 import time
@@ -15,6 +16,7 @@ from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock, Log
 from sensor_msgs.msg import CameraInfo, Image, Imu, JointState, LaserScan
+from std_msgs.msg import String
 from tf2_msgs.msg import TFMessage
 
 WALL_TIMEOUT = 60.0
@@ -52,6 +54,8 @@ class SimulatorTest(unittest.TestCase):
             rospy.Subscriber(name, typ, cls._stamp_cb(name), queue_size=200)
         rospy.Subscriber("ground_truth/odom", Odometry, cls._on_truth, queue_size=200)
         rospy.Subscriber("/clock", Clock, lambda m: cls.clock.append(m.clock.to_sec()), queue_size=500)
+        cls.stats: list[dict] = []
+        rospy.Subscriber("simulator/stats", String, lambda m: cls.stats.append(json.loads(m.data)), queue_size=10)
         rospy.Subscriber("/tf", TFMessage, cls._on_tf, queue_size=500)
         rospy.Subscriber("/tf_static", TFMessage, cls._on_tf, queue_size=50)
         rospy.Subscriber("/rosout", Log, lambda m: cls.warnings.append(m.msg) if m.level >= Log.WARN else None)
@@ -117,7 +121,17 @@ class SimulatorTest(unittest.TestCase):
                 measured = (len(st) - 1) / (st[-1] - st[0])
                 self.assertAlmostEqual(measured, rate, delta=0.03 * rate, msg=name)
             clock = [c for c in self.clock if c > t0 + 0.5]
-            self.assertGreaterEqual((len(clock) - 1) / (clock[-1] - clock[0]), 99.0)
+            # this process receives /clock on rospy's own time subscription (queue 1), which drops
+            # ticks when the simulator runs far ahead: the publisher's count is the rate's measure,
+            # the ticks received must still be increasing, on the 10 ms grid and most of them there
+            self.assertTrue(all(b > a for a, b in zip(clock, clock[1:], strict=False)))
+            self.assertTrue(all(abs(c * 100 - round(c * 100)) < 1e-3 for c in clock))
+            self.assertGreaterEqual((len(clock) - 1) / (clock[-1] - clock[0]), 50.0)
+        wait_until(lambda: len(self.stats) >= 2, what="two simulator/stats messages")
+        with self.lock:
+            a, b = self.stats[0], self.stats[-1]
+        self.assertAlmostEqual((b["clock_published"] - a["clock_published"]) / (b["sim_time"] - a["sim_time"]),
+                               100.0, delta=1.0)
 
     def test_b_tf_tree_and_single_publishers(self) -> None:
         for frame in ("hokuyo_link", "camera_optical_frame", "imu_link", "left_wheel_link", "front_caster_link"):

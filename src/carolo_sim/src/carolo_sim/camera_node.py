@@ -18,7 +18,7 @@ from carolo_sim.camera import CameraRenderer, PinholeCamera, RoadTexture
 from carolo_sim.config import RobotConfig, resolve_robot_config
 from carolo_sim.faults import FaultSchedule
 from carolo_sim.geometry import transform
-from carolo_sim.sim_node import drop_own_clock_subscription, set_own_time
+from carolo_sim.ros_time import drop_own_clock_subscription, set_own_time
 from carolo_sim.track import Scenario, load_scenario
 from geometry_msgs.msg import Pose, PoseArray
 from sensor_msgs.msg import CameraInfo, Image

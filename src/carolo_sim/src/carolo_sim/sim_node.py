@@ -11,6 +11,7 @@ import rospy
 from carolo_sim.config import RobotConfig, resolve_robot_config
 from carolo_sim.faults import SENSORS, FaultSchedule
 from carolo_sim.geometry import matrix_to_quat, yaw_to_quat
+from carolo_sim.ros_time import drop_own_clock_subscription, set_own_time
 from carolo_sim.scheduler import RateSchedule
 from carolo_sim.track import Scenario, load_scenario
 from carolo_sim.world import SimWorld
@@ -29,20 +30,6 @@ RTF_LOG_PERIOD = 10.0  # s of sim time between achieved real-time-factor reports
 
 def stamp(t: float) -> rospy.Time:
     return rospy.Time.from_sec(t)
-
-
-def drop_own_clock_subscription() -> None:
-    """Nodes driven by the simulator's clock set their rospy time themselves: receiving /clock over
-    TCP costs the publisher a socket write and this process a thread wake-up per tick."""
-    from rospy.impl import simtime
-    sub = getattr(simtime, "_clock_sub", None)
-    if sub is not None:
-        sub.unregister()
-        simtime._clock_sub = None
-
-
-def set_own_time(now: rospy.Time) -> None:
-    rospy.rostime._set_rostime(now)
 
 
 def pose_msg(T: np.ndarray) -> Pose:
@@ -114,6 +101,7 @@ class SimulatorNode:
             "odom_pose": diag([0.01, 0.01, 1e6, 1e6, 1e6, 0.05]),
             "odom_twist": diag([0.001, 0.001, 1e6, 1e6, 1e6, 0.01]),
         }
+        self.clock_count = 0
         self.cost = {k: [0, 0.0] for k in ("step", "scan", "camera", "camera_wait", "imu", "odom", "ground_truth")}
 
     def _setup_publishers(self) -> None:
@@ -197,13 +185,14 @@ class SimulatorNode:
         return json.dumps({"sim_time": t, "real_time_factor": self.achieved_rtf,
                            "cpu_seconds": time.process_time(),
                            "ms_per_call": {k: 1000 * v[1] / v[0] for k, v in self.cost.items() if v[0]},
-                           "calls": {k: v[0] for k, v in self.cost.items()}})
+                           "calls": {k: v[0] for k, v in self.cost.items()}, "clock_published": self.clock_count})
 
     def _publish_due(self, t: float) -> None:
         s = self.sched
         if s["clock"].due(t):
             now = stamp(t)
             self.pub_clock.publish(Clock(clock=now))
+            self.clock_count += 1
             set_own_time(now)
         for key, cost_key, fault, publish in (("odom", "odom", "encoder", self._publish_odometry),
                                               ("imu", "imu", "imu", self._publish_imu),
