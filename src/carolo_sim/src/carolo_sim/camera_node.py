@@ -67,11 +67,12 @@ class CameraNode:
         self.pub_stats = rospy.Publisher("~stats", String, queue_size=1, latch=True)
         self.frames, self.busy_s = 0, 0.0
         self.lock = threading.Lock()
-        rospy.Subscriber(f"{sim}/camera_trigger", PoseArray, self.on_trigger, queue_size=10, tcp_nodelay=True)
+        self.trigger_topic = rospy.resolve_name(f"{sim}/camera_trigger")
+        rospy.Subscriber(self.trigger_topic, PoseArray, self.on_trigger, queue_size=10, tcp_nodelay=True)
 
     def on_trigger(self, msg: PoseArray) -> None:
         if len(msg.poses) != 2:
-            rospy.logwarn_throttle(5.0, f"camera: {rospy.resolve_name('simulator/camera_trigger')} needs 2 poses "
+            rospy.logwarn_throttle(5.0, f"camera: {self.trigger_topic} needs 2 poses "
                                         f"(camera, base_footprint), got {len(msg.poses)}; frame dropped")
             return
         c0 = time.perf_counter()
