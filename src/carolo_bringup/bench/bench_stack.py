@@ -9,7 +9,6 @@ the highest target met with no controller misses.
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import sys
 import time
@@ -18,7 +17,7 @@ from pathlib import Path
 
 import rosgraph
 import rospy
-from carolo_bringup.bench_util import machine, write_result
+from carolo_bringup.bench_util import machine, process_cpu_seconds, write_result
 from carolo_bringup.session import LaunchSession
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Log
@@ -28,7 +27,6 @@ from carolo_msgs.msg import Road
 SIM_SECONDS = 30.0
 WARMUP = 8.0
 TARGETS = [1.5, 2.0, 3.0, 0.0]  # 0 = as fast as possible
-TICKS = os.sysconf("SC_CLK_TCK")
 CAMERA_RATE = 30.0
 
 
@@ -43,14 +41,6 @@ def node_pids() -> dict[str, int]:
         except Exception:  # noqa: BLE001 - a node that went away
             continue
     return pids
-
-
-def cpu_seconds(pid: int) -> float:
-    try:
-        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
-        return (int(fields[11]) + int(fields[12])) / TICKS
-    except OSError:
-        return 0.0
 
 
 def run(target: float) -> dict:
@@ -71,13 +61,13 @@ def run(target: float) -> dict:
         while rospy.get_time() < WARMUP and sess.alive():
             time.sleep(0.05)
         pids = node_pids()
-        cpu0 = {n: cpu_seconds(p) for n, p in pids.items()}
+        cpu0 = {n: process_cpu_seconds(p) for n, p in pids.items()}
         misses[0] = roads[0] = 0
         t0, w0 = rospy.get_time(), time.monotonic()
         while rospy.get_time() - t0 < SIM_SECONDS and sess.alive():
             time.sleep(0.05)
         sim, wall = rospy.get_time() - t0, time.monotonic() - w0
-        share = {n.lstrip("/"): round((cpu_seconds(p) - cpu0[n]) / wall, 3) for n, p in pids.items()}
+        share = {n.lstrip("/"): round((process_cpu_seconds(p) - cpu0[n]) / wall, 3) for n, p in pids.items()}
         rospy.signal_shutdown("done")
     return {"target": target, "achieved": round(sim / wall, 2), "controller_rate_misses": misses[0],
             "road_rate_hz": round(roads[0] / sim, 2),

@@ -16,7 +16,6 @@ import math
 import os
 import platform
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -25,6 +24,8 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from carolo_bringup.bench_util import process_cpu_seconds
+from carolo_bringup.session import free_port
 from carolo_localization.ekf import VX, VY, VYAW, YAW, LocalizationFilter, Measurement
 from carolo_localization.params import load_config
 
@@ -93,17 +94,6 @@ def bench_core(seconds: float) -> dict:
         "p95_ms": float(np.percentile(ns, 95) / 1e6),
         "mean_ms": float(ns.mean() / 1e6),
     }
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def cpu_seconds(pid: int) -> float:
-    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
 def bench_node(seconds: float) -> dict:
@@ -200,7 +190,7 @@ def _replay(launcher: subprocess.Popen, seconds: float, stats_file: Path) -> dic
             time.sleep(target - now)
         elapsed = target - start
         if cpu0 is None and elapsed >= warmup:
-            cpu0, wall0, n0 = cpu_seconds(pid), time.monotonic(), len(received)
+            cpu0, wall0, n0 = process_cpu_seconds(pid), time.monotonic(), len(received)
         if elapsed >= warmup + seconds:
             break
         stamp = rospy.Time.now()
@@ -216,7 +206,7 @@ def _replay(launcher: subprocess.Popen, seconds: float, stats_file: Path) -> dic
         if k % 5 == 0:
             cmd_pub.publish(cmd)
         k += 1
-    cpu1, wall1, n1 = cpu_seconds(pid), time.monotonic(), len(received)
+    cpu1, wall1, n1 = process_cpu_seconds(pid), time.monotonic(), len(received)
     launcher.send_signal(signal.SIGINT)
     launcher.wait(15)
     in_node = json.loads(stats_file.read_text()) if stats_file.exists() else {}

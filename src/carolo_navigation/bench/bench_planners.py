@@ -12,33 +12,14 @@ import os
 import platform
 import subprocess
 import sys
-from pathlib import Path
 
-WS = Path(__file__).resolve().parents[3]
-
-
-def find_binary() -> Path:
-    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep):
-        candidate = Path(prefix) / "lib" / "carolo_navigation" / "planner_benchmark"
-        if candidate.is_file():
-            return candidate
-    raise FileNotFoundError("planner_benchmark not found under CMAKE_PREFIX_PATH: build carolo_navigation and "
-                            "source its devel space")
-
-
-def cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
+from carolo_bringup.bench_util import cpu_model, find_bench_binary, workspace_root
 
 
 def main() -> int:
     repeats = int(sys.argv[1]) if len(sys.argv) > 1 else 200
-    proc = subprocess.run([str(find_binary()), str(repeats)], capture_output=True, text=True, timeout=900, check=True)
+    binary = find_bench_binary("carolo_navigation", "planner_benchmark")
+    proc = subprocess.run([binary, str(repeats)], capture_output=True, text=True, timeout=900, check=True)
     figures = json.loads(proc.stdout)
     print(f"{'case':28s} {'median ms':>10s} {'p95 ms':>10s}  notes")
     for name, f in figures.items():
@@ -59,7 +40,7 @@ def main() -> int:
         "targets_met": checks,
         "machine": {"nproc": os.cpu_count(), "cpu_model": cpu_model(), "python": platform.python_version()},
     }
-    out = WS / "bench-results" / "planners.json"
+    out = workspace_root() / "bench-results" / "planners.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=2) + "\n")
     print(f"wrote {out}")

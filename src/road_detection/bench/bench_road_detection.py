@@ -7,17 +7,15 @@ from __future__ import annotations
 
 import json
 import os
-import platform
 import re
 import threading
 import time
-import xmlrpc.client
-from pathlib import Path
 
 import numpy as np
 import rosgraph
 import rospy
 import tf2_ros
+from carolo_bringup.bench_util import cpu_model, node_pid, process_cpu_seconds, workspace_root
 from carolo_bringup.session import LaunchSession
 from geometry_msgs.msg import TransformStamped
 from road_detection.pipeline import RoadDetector
@@ -29,30 +27,6 @@ from carolo_msgs.msg import Road
 RATE = 30.0
 FRAMES = 450            # 15 s of camera at 30 Hz
 WARMUP = 30
-
-
-def cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor()
-
-
-def workspace_root() -> Path:
-    return Path(os.environ.get("CAROLO_WS", Path(__file__).resolve().parents[3]))
-
-
-def cpu_seconds(pid: int) -> float:
-    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
-
-
-def node_pid(name: str) -> int:
-    uri = rosgraph.Master("/bench").lookupNode(name)
-    return int(xmlrpc.client.ServerProxy(uri).getPid("/bench")[2])
 
 
 def transform(parent: str, child: str, T: np.ndarray, stamp: rospy.Time) -> TransformStamped:
@@ -126,7 +100,7 @@ def through_ros(cam: SyntheticCamera, frames: list[tuple[np.ndarray, np.ndarray]
         cpu0 = wall0 = None
         for k, (T, m) in enumerate(msgs):
             if k == WARMUP:
-                cpu0, wall0 = cpu_seconds(pid), time.perf_counter()
+                cpu0, wall0 = process_cpu_seconds(pid), time.perf_counter()
             stamp = rospy.Time.now()
             T3 = np.eye(4)
             T3[:2, :2], T3[:2, 3] = T[:2, :2], T[:2, 2]
@@ -140,7 +114,7 @@ def through_ros(cam: SyntheticCamera, frames: list[tuple[np.ndarray, np.ndarray]
             t_next += period
             time.sleep(max(0.0, t_next - time.perf_counter()))
         time.sleep(0.5)
-        cpu1, wall1 = cpu_seconds(pid), time.perf_counter()
+        cpu1, wall1 = process_cpu_seconds(pid), time.perf_counter()
         rospy.signal_shutdown("done")
     callback = {}
     for line in log.read_text().splitlines():  # the node's own account, logged at shutdown

@@ -44,6 +44,23 @@ def workspace_root() -> Path:
     return RESULTS.parent
 
 
+def process_cpu_seconds(pid: int) -> float:
+    """User + system CPU time of a process so far (from /proc), 0 once it has gone."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return 0.0
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def node_pid(name: str, caller: str = "/bench") -> int:
+    """The pid of a ROS node, asked through its XML-RPC API."""
+    import xmlrpc.client
+
+    import rosgraph
+    return int(xmlrpc.client.ServerProxy(rosgraph.Master(caller).lookupNode(name)).getPid(caller)[2])
+
+
 def find_bench_binary(project: str, name: str) -> str:
     """A C++ benchmark binary installed to the package's libexec in the devel space."""
     from catkin.find_in_workspaces import find_in_workspaces

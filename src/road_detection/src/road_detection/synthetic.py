@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 from carolo_sim.camera import CameraRenderer, PinholeCamera, RoadTexture
 from carolo_sim.config import RobotConfig, load_robot_config
+from carolo_sim.geometry import rpy_to_matrix
 from carolo_sim.track import Obstacle, Scenario, load_scenario
 
 from road_detection.evaluation import planar_pose
@@ -15,22 +16,14 @@ from road_detection.evaluation import planar_pose
 ROBOT_CONFIG = Path(__file__).resolve().parents[3] / "carolo_description" / "config" / "arlobot.yaml"
 
 
-def rpy_matrix(roll: float, pitch: float, yaw: float) -> np.ndarray:
-    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),
-                              math.cos(yaw), math.sin(yaw))
-    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                     [-sp, cp * sr, cp * cr]])
-
-
 def camera_in_base(cfg: RobotConfig) -> np.ndarray:
     """base_footprint -> camera_optical_frame as the URDF chains it (camera_link, then optical)."""
     g = cfg.geometry
     link = np.eye(4)
-    link[:3, :3] = rpy_matrix(0.0, g.camera_pitch, 0.0)
+    link[:3, :3] = rpy_to_matrix(0.0, g.camera_pitch, 0.0)
     link[:3, 3] = [g.camera_x, 0.0, g.camera_height]
     optical = np.eye(4)
-    optical[:3, :3] = rpy_matrix(-math.pi / 2, 0.0, -math.pi / 2)
+    optical[:3, :3] = rpy_to_matrix(-math.pi / 2, 0.0, -math.pi / 2)
     return link @ optical
 
 
