@@ -8,6 +8,7 @@
   <arg name="oracle_speed" default="0.7"/>
   <arg name="odom_tf" default="ekf"/>              <!-- ekf: carolo_localization's EKF publishes odom->base_footprint; sim: the simulator does, from wheel odometry; none: somebody else does -->
   <arg name="camera" default="true"/>
+  <arg name="camera_renderer" default="camera_renderer"/>  <!-- camera_renderer (C++) or camera_renderer_py -->
   <arg name="rviz" default="false"/>
   <arg name="duration" default="0"/>               <!-- s of sim time, 0 = run until shut down -->
   <arg name="sim_prefix" default=""/>              <!-- launch-prefix of the simulator (gdb, profilers) -->
@@ -29,8 +30,12 @@
     <rosparam command="load" file="$(find carolo_bringup)/config/simulator.yaml"/>
   </node>
 
-  <!-- renders a frame per camera trigger of the simulator, in its own process (a second core) -->
-  <node if="$(arg camera)" pkg="carolo_sim" type="camera_renderer" name="camera_renderer" required="true"/>
+  <!-- renders a frame per camera trigger of the simulator, in its own process (a second core);
+       camera_renderer_py is the Python reference implementation of the same frames. Its time is each
+       trigger's exposure stamp, so it does not receive /clock (a socket write per tick saved). -->
+  <node if="$(arg camera)" pkg="carolo_sim" type="$(arg camera_renderer)" name="camera_renderer" required="true">
+    <remap from="/clock" to="camera_renderer/unused_clock"/>
+  </node>
 
   <include if="$(eval odom_tf == 'ekf')" file="$(find carolo_localization)/launch/ekf.launch"/>
 

@@ -51,6 +51,26 @@ def test_projection_inverts_pose_at() -> None:
     assert ds.max() < 1e-6 and np.abs(off2 - off).max() < 1e-6
 
 
+@pytest.mark.parametrize("name", ["default", "circle10"])
+def test_local_projection_of_a_moving_point_equals_the_global_one(name: str) -> None:
+    """A point driving a lap (weaving across both lanes, 3.5 cm steps) projected with the hint of its
+    last segment, against the search over the whole course."""
+    tr = load_track(name)
+    s = np.arange(0.0, 2 * tr.length, 0.035)
+    off = 0.6 * np.sin(s / 1.3)
+    x, y, _ = tr.pose_at(s, off)
+    segment = None
+    for xi, yi in zip(x, y, strict=True):
+        s_near, off_near, segment = tr.project_near(float(xi), float(yi), segment)
+        s_all, off_all = tr.project(xi, yi)
+        assert s_near == pytest.approx(float(s_all[0]), abs=1e-9)
+        assert off_near == pytest.approx(float(off_all[0]), abs=1e-9)
+    # a jump across the course (a reset) falls back to the global search
+    far_x, far_y, _ = tr.pose_at(tr.length / 2, 0.0)
+    s_jump, _, _ = tr.project_near(float(far_x[0]), float(far_y[0]), 0)
+    assert s_jump == pytest.approx(tr.length / 2, abs=1e-6)
+
+
 def test_lane_centres_and_markings() -> None:
     tr = load_track("default")
     assert tr.lane_offset("right") == pytest.approx(-0.45)

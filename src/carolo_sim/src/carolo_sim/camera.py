@@ -70,6 +70,17 @@ class RoadTexture:
             self._band(s, min(s + dash, track.length), -half_mark, half_mark, MARKING_GRAY)
             s += dash + gap
 
+    @classmethod
+    def from_image(cls, image: np.ndarray, origin: tuple[float, float], resolution: float) -> RoadTexture:
+        """A texture made elsewhere (see carolo_sim.camera_scene)."""
+        if image.ndim != 2 or image.dtype != np.uint8 or image.size == 0:
+            raise ValueError("road texture: expected a non-empty 8-bit grayscale image")
+        if not resolution > 0:
+            raise ValueError(f"road texture: resolution must be > 0, got {resolution}")
+        tex = cls.__new__(cls)
+        tex.track, tex.resolution, tex.origin, tex.image = None, resolution, origin, image
+        return tex
+
     def world_to_texel(self) -> np.ndarray:
         """3×3 map from world (x, y, 1) to texel coordinates."""
         r = self.resolution

@@ -1,4 +1,5 @@
-"""ROS glue of the simulated camera: renders a frame for every camera trigger of the simulator.
+"""ROS glue of the simulated camera in Python (`camera_renderer_py`; the C++ `camera_renderer` is
+sim.launch's default and draws the same frames): renders a frame for every camera trigger.
 
 The simulator publishes, at the camera rate, the true world poses of the camera's optical frame and
 of base_footprint (`simulator/camera_trigger`, a PoseArray stamped with the exposure time). This
@@ -14,12 +15,11 @@ import time
 
 import numpy as np
 import rospy
-from carolo_sim.camera import CameraRenderer, PinholeCamera, RoadTexture
-from carolo_sim.config import RobotConfig, resolve_robot_config
+from carolo_sim.camera import PinholeCamera
+from carolo_sim.camera_scene import renderer_from_scene
 from carolo_sim.faults import FaultSchedule
 from carolo_sim.geometry import transform
 from carolo_sim.ros_time import drop_own_clock_subscription, set_own_time
-from carolo_sim.track import Scenario, load_scenario
 from geometry_msgs.msg import Pose, PoseArray
 from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import String
@@ -45,19 +45,27 @@ def camera_info_msg(cam: PinholeCamera) -> CameraInfo:
     return info
 
 
+def wait_for_scene(name: str, timeout: float) -> dict:
+    """The simulator sets its camera scene once it has built the road texture."""
+    deadline = time.monotonic() + timeout
+    while not rospy.is_shutdown():
+        if rospy.has_param(name):
+            return rospy.get_param(name)
+        if time.monotonic() > deadline:
+            break
+        time.sleep(0.05)
+    raise ValueError(f"{name}: not set within {timeout} s (is the simulator running?)")
+
+
 class CameraNode:
     def __init__(self) -> None:
         sim = rospy.get_param("~simulator", "simulator")
-        scenario: Scenario = load_scenario(rospy.get_param(f"{sim}/scenario", "default"))
-        cfg: RobotConfig = resolve_robot_config(rospy.get_param(f"{sim}/robot_config", ""),
-                                                rospy.get_param(f"{sim}/config_overrides", {}) or {})
-        seed = int(rospy.get_param(f"{sim}/seed", 0))
-        c, g = cfg.camera, cfg.geometry
-        self.obstacles = scenario.obstacles
-        self.faults = FaultSchedule(scenario.faults, "camera")
-        self.pinhole = PinholeCamera(c.width, c.height, c.hfov)
-        self.renderer = CameraRenderer(self.pinhole, RoadTexture(scenario.track, c.texture_resolution),
-                                       c.noise_sigma, seed + 1, g.base_radius, g.base_z + g.base_height)
+        scene_name = rospy.resolve_name(f"{sim}/camera_scene")
+        scene = wait_for_scene(scene_name, float(rospy.get_param("~scene_timeout", 60.0)))
+        self.renderer, self.obstacles, faults = renderer_from_scene(scene, scene_name)
+        self.faults = FaultSchedule(faults, "camera")
+        self.pinhole = self.renderer.camera
+        c = self.pinhole
         self.dark = np.zeros((c.height, c.width, 3), np.uint8)
         self.info = camera_info_msg(self.pinhole)
         # synchronous: a slow reader throttles the camera (and through its acknowledgements the

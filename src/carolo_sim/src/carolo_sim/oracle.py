@@ -6,7 +6,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
 from carolo_sim.track import Scenario
 
 
@@ -20,8 +19,8 @@ class PursuitParams:
     max_angular: float = 2.0      # rad/s
 
 
-def _smoothstep(x: np.ndarray) -> np.ndarray:
-    x = np.clip(x, 0.0, 1.0)
+def _smoothstep(x: float) -> float:
+    x = min(max(x, 0.0), 1.0)  # floats, not numpy: numpy's scalar clip costs more than the pursuit
     return x * x * (3 - 2 * x)
 
 
@@ -33,6 +32,7 @@ class OracleDriver:
         self.right = tr.lane_offset("right")
         self.left = tr.lane_offset("left")
         self.blocking = [o.s for o in scenario.obstacles if o.lane == "right"]
+        self._segment: int | None = None  # of the last projection: the robot moves along the course
 
     def target_offset(self, s: float) -> float:
         """Lateral target at arc length s: the right lane, the left one beside right-lane obstacles."""
@@ -44,17 +44,17 @@ class OracleDriver:
                 d = math.remainder(d, tr.length)
             enter = _smoothstep((d + p.pass_before + p.transition) / p.transition)
             leave = 1.0 - _smoothstep((d - p.pass_after) / p.transition)
-            weight = max(weight, float(min(enter, leave)))
+            weight = max(weight, min(enter, leave))
         return self.right + weight * (self.left - self.right)
 
     def command(self, x: float, y: float, yaw: float) -> tuple[float, float]:
         tr, p = self.sc.track, self.p
-        s, _ = tr.project(x, y)
-        st = float(s[0]) + p.lookahead
+        s, _, self._segment = tr.project_near(x, y, self._segment)
+        st = s + p.lookahead
         tx, ty, _ = tr.pose_at(st, self.target_offset(st))
         dx, dy = float(tx[0]) - x, float(ty[0]) - y
         alpha = math.atan2(dy, dx) - yaw
         dist = max(math.hypot(dx, dy), 1e-3)
         curvature = 2.0 * math.sin(alpha) / dist
-        w = float(np.clip(p.speed * curvature, -p.max_angular, p.max_angular))
+        w = min(max(p.speed * curvature, -p.max_angular), p.max_angular)
         return p.speed, w

@@ -5,12 +5,14 @@ import collections
 import math
 import threading
 import time
+from pathlib import Path
 
 import numpy as np
 import rospy
+from carolo_sim.camera_scene import camera_scene
 from carolo_sim.config import RobotConfig, resolve_robot_config
 from carolo_sim.faults import SENSORS, FaultSchedule
-from carolo_sim.geometry import matrix_to_quat, yaw_to_quat
+from carolo_sim.geometry import yaw_to_quat
 from carolo_sim.ros_time import drop_own_clock_subscription, set_own_time
 from carolo_sim.scheduler import RateSchedule
 from carolo_sim.track import Scenario, load_scenario
@@ -32,11 +34,11 @@ def stamp(t: float) -> rospy.Time:
     return rospy.Time.from_sec(t)
 
 
-def pose_msg(T: np.ndarray) -> Pose:
+def pose_msg(position: tuple[float, float, float], quat: tuple[float, float, float, float]) -> Pose:
     p = Pose()
-    p.position.x, p.position.y, p.position.z = T[:3, 3]
+    p.position.x, p.position.y, p.position.z = position
     o = p.orientation
-    o.x, o.y, o.z, o.w = matrix_to_quat(T[:3, :3])
+    o.x, o.y, o.z, o.w = quat
     return p
 
 
@@ -85,6 +87,10 @@ class SimulatorNode:
             "odom": RateSchedule(c.encoder.rate),
             "gt": RateSchedule(float(rospy.get_param("~ground_truth_rate", 50.0))),
         }
+        if self.camera_enabled:
+            cache = rospy.get_param("~texture_cache_dir", "")
+            scene = camera_scene(self.scenario, self.cfg, seed, Path(cache) if cache else None)
+            rospy.set_param("~camera_scene", scene)
         rospy.set_param("~course/length", float(self.scenario.track.length))
         rospy.set_param("~course/source", self.scenario.source)
         self.achieved_rtf = 0.0
@@ -250,7 +256,7 @@ class SimulatorNode:
         msg = PoseArray()
         msg.header.stamp = stamp(t)
         msg.header.frame_id = "world"
-        msg.poses = [pose_msg(w.link_pose("camera_optical_frame")), pose_msg(w.footprint_pose())]
+        msg.poses = [pose_msg(*w.link_pq("camera_optical_frame")), pose_msg(*w.footprint_pq())]
         self.pub_camera_trigger.publish(msg)
         self.triggers.append(t)
         return True
@@ -287,7 +293,7 @@ class SimulatorNode:
         js = JointState()
         js.header.stamp = msg.header.stamp
         js.name = ["left_wheel_joint", "right_wheel_joint"]
-        js.position, js.velocity = pos.tolist(), vel.tolist()
+        js.position, js.velocity = pos, vel
         self.pub_joints.publish(js)
         if self.publish_odom_tf:
             tfm = TransformStamped()
@@ -300,16 +306,12 @@ class SimulatorNode:
 
     def _publish_ground_truth(self, t: float) -> None:
         w = self.world
-        T = w.footprint_pose()
         v, om = w.body_twist()
         msg = Odometry()
         msg.header.stamp = stamp(t)
         msg.header.frame_id = "world"
         msg.child_frame_id = "base_footprint_truth"
-        p = msg.pose.pose.position
-        p.x, p.y, p.z = T[:3, 3]
-        o = msg.pose.pose.orientation
-        o.x, o.y, o.z, o.w = matrix_to_quat(T[:3, :3])
+        msg.pose.pose = pose_msg(*w.footprint_pq())
         msg.twist.twist.linear.x, msg.twist.twist.linear.y, msg.twist.twist.linear.z = v
         msg.twist.twist.angular.x, msg.twist.twist.angular.y, msg.twist.twist.angular.z = om
         self.pub_gt.publish(msg)

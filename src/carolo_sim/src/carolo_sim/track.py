@@ -136,6 +136,28 @@ class Track:
             best_dist[better] = dist[better]
         return best_s, best_off
 
+    def project_near(self, x: float, y: float, segment: int | None) -> tuple[float, float, int]:
+        """project() of one point that moves along the course: only the segment of its last
+        projection and its neighbours are searched (a tenth of the cost on a shipped course). The
+        whole course is searched without a last segment, or when the point is more than two lane
+        widths from these. Returns arc length, left offset and the segment."""
+        n = len(self.segments)
+        if segment is not None:
+            near = {(segment + d) % n if self.closed else min(max(segment + d, 0), n - 1) for d in (-1, 0, 1)}
+            best = (math.inf, 0.0, 0.0, segment)
+            px, py = np.array([x], float), np.array([y], float)
+            for i in sorted(near):
+                seg = self.segments[i]
+                along, off = seg.project(px, py)
+                sx, sy, _ = seg.pose(along)
+                dist = math.hypot(x - float(sx[0]), y - float(sy[0]))
+                if dist < best[0] - 1e-12:
+                    best = (dist, seg.s0 + float(along[0]), float(off[0]), i)
+            if best[0] <= 2 * self.lane_width:
+                return best[1], best[2], best[3]
+        s, off = self.project(x, y)
+        return float(s[0]), float(off[0]), int(self._segment_index(s)[0])
+
     def sample(self, step: float = 0.05, offset: float = 0.0) -> np.ndarray:
         """Polyline (N×2) along the course at a lateral offset."""
         n = max(2, int(math.ceil(self.length / step)) + 1)

@@ -7,15 +7,32 @@ from __future__ import annotations
 import math
 import tempfile
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import pybullet as pb
 from carolo_sim.config import RobotConfig
-from carolo_sim.geometry import matrix_to_quat, planar, transform
+from carolo_sim.geometry import quat_to_yaw, transform
 from carolo_sim.lidar import LidarModel
 from carolo_sim.track import Obstacle, Scenario
 from pybullet_utils.bullet_client import BulletClient
+
+Vec3 = tuple[float, float, float]
+Quat = tuple[float, float, float, float]
+Pose = tuple[Vec3, Quat]
+
+
+def rotate(R: tuple[float, ...], v: Vec3) -> Vec3:
+    """R·v for a row-major 3x3 rotation (pybullet's getMatrixFromQuaternion)."""
+    return (R[0] * v[0] + R[1] * v[1] + R[2] * v[2], R[3] * v[0] + R[4] * v[1] + R[5] * v[2],
+            R[6] * v[0] + R[7] * v[1] + R[8] * v[2])
+
+
+def rotate_back(R: tuple[float, ...], v: Vec3) -> Vec3:
+    """Rᵀ·v: a world vector in the rotated frame."""
+    return (R[0] * v[0] + R[3] * v[1] + R[6] * v[2], R[1] * v[0] + R[4] * v[1] + R[7] * v[2],
+            R[2] * v[0] + R[5] * v[1] + R[8] * v[2])
+
 
 GROUP_WORLD, GROUP_ROBOT = 1, 2
 ROOT_FRAME = "base_footprint"
@@ -76,7 +93,7 @@ class DriveState:
 
 @dataclass
 class EncoderState:
-    ticks: np.ndarray = field(default_factory=lambda: np.zeros(2, dtype=np.int64))
+    ticks: tuple[int, int] = (0, 0)
     x: float = 0.0
     y: float = 0.0
     yaw: float = 0.0
@@ -118,7 +135,7 @@ class SimWorld:
         self.encoder.ticks = self._wheel_ticks()
         self.lidar = LidarModel(cfg.lidar, self.rng)
         self.gyro_bias = self.rng.normal(0.0, cfg.imu.gyro_bias_sigma)
-        self._imu_prev_vel: np.ndarray | None = None
+        self._imu_prev_vel: Vec3 | None = None
         self._imu_prev_t = 0.0
         self.contacts: list[tuple[str, str, np.ndarray, float]] = []
 
@@ -176,52 +193,65 @@ class SimWorld:
                 self.bc.setJointMotorControl2(self.robot, j, pb.VELOCITY_CONTROL, force=0)
         info = self.bc.getDynamicsInfo(self.robot, -1)
         self._com_in_base = transform(info[3], info[4])
-        self._base_in_com = np.linalg.inv(self._com_in_base)
-        self.link_offsets = self._fixed_link_offsets()
+        self._base_in_com_pq = pb.invertTransform(info[3], info[4])
+        self._footprint_in_base_pq = ((0.0, 0.0, -self.base_z), (0.0, 0.0, 0.0, 1.0))
+        # from the base_footprint origin to the centre of mass, in the base frame
+        c = self._com_in_base[:3, 3]
+        self._com_to_footprint = (-float(c[0]), -float(c[1]), -self.base_z - float(c[2]))
+        self.link_offsets_pq = self._fixed_link_offsets()
 
-    def _fixed_link_offsets(self) -> dict[str, np.ndarray]:
+    def _fixed_link_offsets(self) -> dict[str, Pose]:
         """Poses of the rigidly attached links relative to the base link (URDF link frames)."""
-        T_wb = self.base_link_pose()
-        T_bw = np.linalg.inv(T_wb)
+        base_inv = pb.invertTransform(*self.base_link_pq())
         out = {}
         for name, idx in self.links.items():
             if idx < 0:
                 continue
             st = self.bc.getLinkState(self.robot, idx, computeForwardKinematics=True)
-            out[name] = T_bw @ transform(st[4], st[5])
+            out[name] = pb.multiplyTransforms(*base_inv, st[4], st[5])
         return out
 
     # -- state ----------------------------------------------------------------------------
-    def base_link_pose(self) -> np.ndarray:
+    # Poses as (position, quaternion) tuples composed by Bullet: the sensors ask for them hundreds
+    # of times a simulated second, where 4x4 numpy products cost more than the physics step.
+    def base_link_pq(self) -> Pose:
         """The URDF frame of the base link (Bullet reports the base's centre of mass)."""
         pos, orn = self.bc.getBasePositionAndOrientation(self.robot)
-        return transform(pos, orn) @ self._base_in_com
+        return pb.multiplyTransforms(pos, orn, *self._base_in_com_pq)
+
+    def footprint_pq(self) -> Pose:
+        return pb.multiplyTransforms(*self.base_link_pq(), *self._footprint_in_base_pq)
+
+    def link_pq(self, name: str) -> Pose:
+        return pb.multiplyTransforms(*self.base_link_pq(), *self.link_offsets_pq[name])
+
+    def base_link_pose(self) -> np.ndarray:
+        return transform(*self.base_link_pq())
 
     def footprint_pose(self) -> np.ndarray:
-        T = self.base_link_pose()
-        return T @ planar(0, 0, 0, -self.base_z)
+        return transform(*self.footprint_pq())
 
     def link_pose(self, name: str) -> np.ndarray:
-        return self.base_link_pose() @ self.link_offsets[name]
+        return transform(*self.link_pq(name))
 
     def pose2d(self) -> tuple[float, float, float]:
-        T = self.footprint_pose()
-        return float(T[0, 3]), float(T[1, 3]), math.atan2(T[1, 0], T[0, 0])
+        (x, y, _), q = self.footprint_pq()
+        return x, y, quat_to_yaw(q)
 
-    def body_twist(self) -> tuple[np.ndarray, np.ndarray]:
+    def body_twist(self) -> tuple[Vec3, Vec3]:
         """Linear velocity of the base_footprint origin and angular velocity, in the base frame."""
         lin, ang = self.bc.getBaseVelocity(self.robot)
-        R = self.base_link_pose()[:3, :3]
-        w = np.array(ang)
-        r_fp = R @ (np.array([0, 0, -self.base_z]) - self._com_in_base[:3, 3])
-        v_fp = np.array(lin) + np.cross(w, r_fp)
-        return R.T @ v_fp, R.T @ w
+        R = pb.getMatrixFromQuaternion(self.base_link_pq()[1])
+        r = rotate(R, self._com_to_footprint)
+        v = (lin[0] + ang[1] * r[2] - ang[2] * r[1], lin[1] + ang[2] * r[0] - ang[0] * r[2],
+             lin[2] + ang[0] * r[1] - ang[1] * r[0])
+        return rotate_back(R, v), rotate_back(R, ang)
 
     # -- actuation and stepping -------------------------------------------------------------
     def command(self, v: float, w: float) -> None:
         d = self.cfg.drive
-        self.drive.v_cmd = float(np.clip(v, -d.max_linear_velocity, d.max_linear_velocity))
-        self.drive.w_cmd = float(np.clip(w, -d.max_angular_velocity, d.max_angular_velocity))
+        self.drive.v_cmd = min(max(float(v), -d.max_linear_velocity), d.max_linear_velocity)
+        self.drive.w_cmd = min(max(float(w), -d.max_angular_velocity), d.max_angular_velocity)
         self.drive.last_cmd_time = self.t
 
     def _drive_update(self) -> None:
@@ -230,8 +260,9 @@ class SimWorld:
             s.v_cmd = s.w_cmd = 0.0
         dv = d.max_linear_acceleration * self.dt
         dw = d.max_angular_acceleration * self.dt
-        s.v += float(np.clip(s.v_cmd - s.v, -dv, dv))
-        s.w += float(np.clip(s.w_cmd - s.w, -dw, dw))
+        # plain floats: numpy's scalar clip costs more than the rest of the update
+        s.v += min(max(s.v_cmd - s.v, -dv), dv)
+        s.w += min(max(s.w_cmd - s.w, -dw), dw)
         g = self.cfg.geometry
         wl = (s.v - s.w * g.wheel_separation / 2) / g.wheel_radius
         wr = (s.v + s.w * g.wheel_separation / 2) / g.wheel_radius
@@ -264,20 +295,21 @@ class SimWorld:
         frac = np.array([h[2] if h[0] >= 0 else np.inf for h in hits])
         return self.lidar.apply(frac * c.range_max)
 
-    def _wheel_ticks(self) -> np.ndarray:
+    def _wheel_ticks(self) -> tuple[int, int]:
         tpr = self.cfg.encoder.ticks_per_revolution
-        states = self.bc.getJointStates(self.robot, self.wheel_joints)
-        return np.floor(np.array([s[0] for s in states]) / (2 * math.pi) * tpr).astype(np.int64)
+        left, right = self.bc.getJointStates(self.robot, self.wheel_joints)
+        return math.floor(left[0] / (2 * math.pi) * tpr), math.floor(right[0] / (2 * math.pi) * tpr)
 
-    def wheel_states(self) -> tuple[np.ndarray, np.ndarray]:
+    def wheel_states(self) -> tuple[list[float], list[float]]:
+        """Positions and velocities of the left and right wheel joints."""
         states = self.bc.getJointStates(self.robot, self.wheel_joints)
-        return np.array([s[0] for s in states]), np.array([s[1] for s in states])
+        return [s[0] for s in states], [s[1] for s in states]
 
     def update_encoder_odometry(self) -> EncoderState:
         """Integrates the wheel encoder ticks since the last call with the nominal odometry model."""
         e, g, c = self.encoder, self.cfg.geometry, self.cfg.encoder
         ticks = self._wheel_ticks()
-        d_ticks = ticks - e.ticks
+        d_ticks = (ticks[0] - e.ticks[0], ticks[1] - e.ticks[1])
         e.ticks = ticks
         per_tick = 2 * math.pi * g.wheel_radius / c.ticks_per_revolution
         dl = d_ticks[0] * per_tick
@@ -293,25 +325,31 @@ class SimWorld:
         e.t = self.t
         return e
 
-    def imu(self) -> tuple[tuple[float, float, float, float], np.ndarray, np.ndarray]:
+    def imu(self) -> tuple[Quat, Vec3, Vec3]:
         """Orientation (world), angular velocity and specific force in the imu_link frame, noisy."""
         c = self.cfg.imu
-        R = self.link_pose("imu_link")[:3, :3]
+        _, q = self.link_pq("imu_link")
+        R = pb.getMatrixFromQuaternion(q)
         lin, ang = self.bc.getBaseVelocity(self.robot)
-        lin = np.array(lin)
-        period = self.t - self._imu_prev_t if self._imu_prev_vel is not None else 0.0
-        acc_w = (lin - self._imu_prev_vel) / period if period > 0 else np.zeros(3)
-        self._imu_prev_vel, self._imu_prev_t = lin, self.t
-        noise = self.rng.standard_normal(8)
+        prev = self._imu_prev_vel
+        period = self.t - self._imu_prev_t if prev is not None else 0.0
         if period > 0:
-            self.gyro_bias += c.gyro_bias_walk * math.sqrt(period) * noise[7]
-        gyro = R.T @ np.array(ang) + c.angular_velocity_noise * noise[0:3]
-        gyro[2] += self.gyro_bias
-        accel = R.T @ (acc_w + np.array([0, 0, 9.81])) + c.linear_acceleration_noise * noise[3:6]
-        yaw_noise = c.orientation_noise * noise[6]
-        cy, sy = math.cos(yaw_noise), math.sin(yaw_noise)
-        Rn = R @ np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
-        return matrix_to_quat(Rn), gyro, accel
+            acc_w = ((lin[0] - prev[0]) / period, (lin[1] - prev[1]) / period, (lin[2] - prev[2]) / period + 9.81)
+        else:
+            acc_w = (0.0, 0.0, 9.81)
+        self._imu_prev_vel, self._imu_prev_t = lin, self.t
+        n = self.rng.standard_normal(8).tolist()
+        if period > 0:
+            self.gyro_bias += c.gyro_bias_walk * math.sqrt(period) * n[7]
+        g = rotate_back(R, ang)
+        sg = c.angular_velocity_noise
+        gyro = (g[0] + sg * n[0], g[1] + sg * n[1], g[2] + sg * n[2] + self.gyro_bias)
+        a = rotate_back(R, acc_w)
+        sa = c.linear_acceleration_noise
+        accel = (a[0] + sa * n[3], a[1] + sa * n[4], a[2] + sa * n[5])
+        half = 0.5 * c.orientation_noise * n[6]  # a yaw error about the sensor's z axis
+        _, q_noisy = pb.multiplyTransforms((0, 0, 0), q, (0, 0, 0), (0.0, 0.0, math.sin(half), math.cos(half)))
+        return q_noisy, gyro, accel
 
     def close(self) -> None:
         self.bc.disconnect()
