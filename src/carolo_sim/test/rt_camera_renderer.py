@@ -3,7 +3,7 @@
 
 The test node plays the simulator: it publishes the camera scenes (obstacles_right, noise off; the
 same course with noise) and triggers at robot poses beside and in front of obstacles, then compares
-every frame with carolo_sim.camera's rendering of the same pose.
+every frame with carolo_sim.camera's rendering of the same pose, and with the Python node's frame.
 """
 from __future__ import annotations
 
@@ -98,6 +98,7 @@ class CameraRendererTest(unittest.TestCase):
         clean = camera_scene(cls.scenario, cls.cfg, seed=0, cache_dir=cls.cache)
         clean["dark_windows"] = [list(DARK)]
         cls.clean = Camera("/", clean)
+        cls.python_node = Camera("/py/", clean)
         cls.cfg.camera.noise_sigma = 0.02
         cls.noisy = Camera("/noisy/", camera_scene(cls.scenario, cls.cfg, seed=3, cache_dir=cls.cache))
         cls.t = 1.0
@@ -133,6 +134,14 @@ class CameraRendererTest(unittest.TestCase):
             # the obstacle is in view in some frames: the comparison covers the boxes too
             self.assertGreaterEqual(same, 0.999, f"only {same:.4%} of the pixels equal the reference")
         rospy.loginfo(f"camera_renderer: worst frame {worst:.6%} of the pixels equal to the reference")
+
+    def test_python_node_draws_the_same_frames(self) -> None:
+        for T_wc, T_wb in self.poses()[::3]:
+            t = self.next_t()
+            cpp = self.clean.shoot(t, T_wc, T_wb)
+            py = self.python_node.shoot(t, T_wc, T_wb)
+            same = float(np.all(cpp == py, axis=2).mean())
+            self.assertGreaterEqual(same, 0.999, f"only {same:.4%} of the pixels equal between the nodes")
 
     def test_obstacles_are_in_view(self) -> None:
         colour = np.array([190, 120, 60])
