@@ -13,6 +13,7 @@ rate every topic reached its subscriber.
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 import time
@@ -83,7 +84,6 @@ class PySink:
         return self._stamp
 
     def pid(self) -> int:
-        import os
         return os.getpid()
 
     def stop(self) -> None:

@@ -162,3 +162,38 @@ def test_sky_is_exactly_the_pixels_whose_ray_does_not_descend(cfg: RobotConfig, 
     wrong = (sky_analytic != sky_rendered) & ~horizon_px
     assert sky_analytic.any() or pitch > 1.0
     assert not wrong.any(), f"{wrong.sum()} pixels off the horizon line are misclassified"
+
+
+def test_camera_scene_round_trip_draws_the_same_frame(cfg: RobotConfig, tmp_path) -> None:
+    """The scene parameter (texture file + model) rebuilds the renderer the simulator's course implies."""
+    from carolo_sim.camera_scene import camera_scene, renderer_from_scene
+    from carolo_sim.track import load_scenario
+    sc = load_scenario("obstacles_right")
+    cfg.camera.noise_sigma = 0.0
+    scene = camera_scene(sc, cfg, seed=0, cache_dir=tmp_path)
+    again = camera_scene(sc, cfg, seed=0, cache_dir=tmp_path)
+    assert again["texture"] == scene["texture"] and len(list(tmp_path.iterdir())) == 1  # stored once
+    ren, obstacles, faults = renderer_from_scene(scene)
+    direct = CameraRenderer(PinholeCamera(cfg.camera.width, cfg.camera.height, cfg.camera.hfov),
+                            RoadTexture(sc.track, cfg.camera.texture_resolution), 0.0)
+    ob = sc.obstacles[0]
+    x, y, yaw = (float(v[0]) for v in sc.track.pose_at(ob.s - 1.0, sc.track.lane_offset("right")))
+    T_wc = camera_pose(cfg, x, y, yaw)
+    np.testing.assert_array_equal(ren.render(T_wc, obstacles=obstacles), direct.render(T_wc, obstacles=sc.obstacles))
+    assert faults == []
+
+
+@pytest.mark.parametrize(("field", "value", "message"), [
+    ("texture", "/nonexistent.png", "camera_scene/texture"),
+    ("hfov", "wide", "camera_scene/hfov"),
+    ("obstacles", [[1.0, 2.0]], "camera_scene/obstacles[0]"),
+    ("dark_windows", [[1.0, "x"]], "camera_scene/dark_windows[0]"),
+])
+def test_bad_camera_scene_names_the_field(cfg: RobotConfig, tmp_path, field: str, value: object,
+                                          message: str) -> None:
+    from carolo_sim.camera_scene import camera_scene, renderer_from_scene
+    from carolo_sim.track import load_scenario
+    scene = camera_scene(load_scenario("default"), cfg, seed=0, cache_dir=tmp_path)
+    scene[field] = value
+    with pytest.raises(ValueError, match=message.replace("[", r"\[").replace("]", r"\]")):
+        renderer_from_scene(scene)

@@ -66,6 +66,17 @@ def _number(scene: dict[str, Any], key: str, where: str) -> float:
     return float(v)
 
 
+def _rows(scene: dict[str, Any], key: str, width: int, where: str) -> list[list[float]]:
+    rows = scene.get(key, [])
+    if not isinstance(rows, list):
+        raise ValueError(f"{where}/{key}: expected a list, got {rows!r}")
+    for i, row in enumerate(rows):
+        if not (isinstance(row, list) and len(row) == width
+                and all(isinstance(v, int | float) and not isinstance(v, bool) for v in row)):
+            raise ValueError(f"{where}/{key}[{i}]: expected a list of {width} numbers, got {row!r}")
+    return [[float(v) for v in row] for row in rows]
+
+
 def renderer_from_scene(scene: dict[str, Any], where: str = "camera_scene"
                         ) -> tuple[CameraRenderer, list[Obstacle], list[Fault]]:
     """The Python renderer for a scene parameter; ValueError names the bad field."""
@@ -85,7 +96,7 @@ def renderer_from_scene(scene: dict[str, Any], where: str = "camera_scene"
     renderer = CameraRenderer(cam, texture, _number(scene, "noise_sigma", where), int(_number(scene, "seed", where)),
                               _number(scene, "body_radius", where), _number(scene, "body_height", where),
                               max_view_distance=_number(scene, "max_view_distance", where))
-    obstacles = [Obstacle(0.0, "", float(length), float(width), float(height), 0.0, float(x), float(y), float(yaw))
-                 for x, y, yaw, length, width, height in scene.get("obstacles", [])]
-    faults = [Fault("camera", float(a), float(b) - float(a)) for a, b in scene.get("dark_windows", [])]
+    obstacles = [Obstacle(0.0, "", length, width, height, 0.0, x, y, yaw)
+                 for x, y, yaw, length, width, height in _rows(scene, "obstacles", 6, where)]
+    faults = [Fault("camera", a, b - a) for a, b in _rows(scene, "dark_windows", 2, where)]
     return renderer, obstacles, faults
