@@ -197,3 +197,17 @@ def test_bad_camera_scene_names_the_field(cfg: RobotConfig, tmp_path, field: str
     scene[field] = value
     with pytest.raises(ValueError, match=message.replace("[", r"\[").replace("]", r"\]")):
         renderer_from_scene(scene)
+
+
+def test_camera_scene_falls_back_to_the_temp_dir_when_ros_home_is_not_writable(
+        cfg: RobotConfig, tmp_path, monkeypatch) -> None:
+    import tempfile
+
+    from carolo_sim.camera_scene import camera_scene
+    from carolo_sim.track import load_scenario
+    blocker = tmp_path / "not_a_dir"
+    blocker.write_text("")
+    monkeypatch.setenv("ROS_HOME", str(blocker))  # mkdir of ROS_HOME/carolo_sim fails
+    monkeypatch.setattr(tempfile, "gettempdir", lambda: str(tmp_path / "tmp"))
+    scene = camera_scene(load_scenario("default"), cfg, seed=0)
+    assert scene["texture"].startswith(str(tmp_path / "tmp" / "carolo_sim"))

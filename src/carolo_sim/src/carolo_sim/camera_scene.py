@@ -9,6 +9,7 @@ from __future__ import annotations
 import hashlib
 import math
 import os
+import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -43,7 +44,13 @@ def camera_scene(scenario: Scenario, cfg: RobotConfig, seed: int, cache_dir: Pat
                  max_view_distance: float = 12.0) -> dict[str, Any]:
     c, g = cfg.camera, cfg.geometry
     texture = RoadTexture(scenario.track, c.texture_resolution)
-    path = store_texture(texture.image, cache_dir or default_cache_dir())
+    try:
+        path = store_texture(texture.image, cache_dir or default_cache_dir())
+    except OSError:
+        if cache_dir is not None:
+            raise
+        # a read-only ROS_HOME: the system's temporary directory serves as well
+        path = store_texture(texture.image, Path(tempfile.gettempdir()) / "carolo_sim")
     dark = [[f.start, min(f.start + f.duration, FOREVER)] for f in scenario.faults if f.sensor == "camera"]
     return {
         "texture": str(path), "texture_origin": [float(v) for v in texture.origin],
