@@ -195,7 +195,7 @@ class SimWorld:
         self._com_in_base = transform(info[3], info[4])
         self._base_in_com_pq = pb.invertTransform(info[3], info[4])
         self._footprint_in_base_pq = ((0.0, 0.0, -self.base_z), (0.0, 0.0, 0.0, 1.0))
-        # from the base_footprint origin to the centre of mass, in the base frame
+        # from the centre of mass to the base_footprint origin, in the base frame
         c = self._com_in_base[:3, 3]
         self._com_to_footprint = (-float(c[0]), -float(c[1]), -self.base_z - float(c[2]))
         self.link_offsets_pq = self._fixed_link_offsets()
