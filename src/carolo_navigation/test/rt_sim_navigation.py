@@ -36,8 +36,9 @@ MARKING_RANGE = 4.0  # m of border markings ahead and behind, like a road detect
 AVOID_BEFORE = 2.0
 AVOID_AFTER = 3.5
 # The lane is judged on straights only: without the lane cost, goals on the lane centre ahead in a curve
-# pull the plan and the TEB to the inside (up to 0.33 m at the entry of default's r = 5 m curve in 2 runs
-# of 5). Curves are judged with the lane cost, by the closed-loop tests (carolo_eval closed_loop_*.test).
+# pull the plan and the TEB to the inside (up to 0.33 m at the entry of default's r = 5 m curve, over the
+# 0.23 m limit in 7 runs of 12). Curves are judged with the lane cost, by the closed-loop tests
+# (carolo_eval closed_loop_*.test).
 
 
 class SimNavigationTest(unittest.TestCase):
