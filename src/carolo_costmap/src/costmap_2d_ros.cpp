@@ -7,7 +7,6 @@
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -326,11 +325,10 @@ void Costmap2DROS::warnIfNotCurrent()
       topics << (i ? " or " : "") << rates->second[i].topic;
       periods << (i ? " / " : "") << std::fixed << std::setprecision(2) << rates->second[i].expected_update_rate;
     }
-    double longest = 0.0;
-    for (const auto& r : rates->second)
-      longest = std::max(longest, r.expected_update_rate);
+    // one source: it was already a period old when the layer went stale
+    const double before_stale = rates->second.size() == 1 ? rates->second[0].expected_update_rate : 0.0;
     stale << " The " << topics.str() << " observation buffer has not been updated for at least " << std::fixed
-          << std::setprecision(2) << (now - since).toSec() + (rates->second.size() == 1 ? longest : 0.0)
+          << std::setprecision(2) << (now - since).toSec() + before_stale
           << " seconds, and it should be updated every " << periods.str() << " seconds (layer " << layer << ").";
   }
   if (stale.str().empty())

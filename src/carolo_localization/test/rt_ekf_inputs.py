@@ -16,6 +16,7 @@ import unittest
 import rospy
 import rostest
 import tf2_ros
+from carolo_bringup.waiting import wait_until
 from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Log
@@ -24,12 +25,6 @@ from sensor_msgs.msg import Imu
 PKG = "carolo_localization"
 
 
-def wait_for(condition, timeout: float, what: str) -> None:
-    deadline = time.monotonic() + timeout
-    while not condition():
-        if time.monotonic() > deadline:
-            raise AssertionError(f"timed out after {timeout} s waiting for {what}")
-        time.sleep(0.02)
 
 
 class EkfInputsTest(unittest.TestCase):
@@ -88,7 +83,7 @@ class EkfInputsTest(unittest.TestCase):
             return [m for t, m in self.outputs if now - t <= seconds]
 
     def test_node_glue(self) -> None:
-        wait_for(lambda: len(self.outputs) >= 50, 20.0, "50 messages on odometry/filtered")
+        wait_until(lambda: len(self.outputs) >= 50, "50 messages on odometry/filtered", 20.0)
         time.sleep(1.0)  # a fixed window to measure the output rate over
         self.assertGreater(len(self._recent(1.0)), 40, "output rate below 40 Hz (frequency 50)")
         tf = self.tf_buffer.lookup_transform("odom", "base_footprint", rospy.Time(0), rospy.Duration(2.0))
@@ -96,17 +91,17 @@ class EkfInputsTest(unittest.TestCase):
         self.assertAlmostEqual(self._recent(0.2)[-1].twist.twist.linear.x, 0.5, delta=0.02)
 
         self.mode = "bad"
-        wait_for(lambda: any("bogus_frame" in m for m in self.logs), 10.0, "a warning naming 'bogus_frame'")
-        wait_for(lambda: any("vx = nan" in m for m in self.logs), 10.0, "a warning naming the NaN vx field")
+        wait_until(lambda: any("bogus_frame" in m for m in self.logs), "a warning naming 'bogus_frame'", 10.0)
+        wait_until(lambda: any("vx = nan" in m for m in self.logs), "a warning naming the NaN vx field", 10.0)
         self.assertGreater(len(self._recent(0.5)), 10, "node stopped publishing on bad input")
         self.mode = "normal"
-        wait_for(lambda: abs(self._recent(0.1)[-1].twist.twist.linear.x - 0.5) < 0.02, 5.0, "vx back to 0.5")
+        wait_until(lambda: abs(self._recent(0.1)[-1].twist.twist.linear.x - 0.5) < 0.02, "vx back to 0.5", 5.0)
 
         self.mode = "silent"
         time.sleep(0.3)  # past sensor_timeout
         first = self._recent(0.1)[-1]
-        wait_for(lambda: any("no message for" in m and "odom0" in m for m in self.logs), 10.0,
-                 "a warning naming the silent odom0")
+        wait_until(lambda: any("no message for" in m and "odom0" in m for m in self.logs),
+                   "a warning naming the silent odom0", 10.0)
         last = self._recent(0.1)[-1]
         self.assertGreater(last.header.stamp, first.header.stamp, "no output while the sensors are silent")
         self.assertGreater(last.pose.covariance[0], first.pose.covariance[0], "covariance did not grow")

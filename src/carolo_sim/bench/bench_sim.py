@@ -24,6 +24,7 @@ import rosgraph
 import rospy
 from carolo_bringup.bench_util import find_bench_binary, machine, node_pid, process_cpu_seconds, write_result
 from carolo_bringup.session import LaunchSession
+from carolo_bringup.waiting import wait_until
 from carolo_sim.ros_time import drop_own_clock_subscription
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo, Image, Imu, JointState, LaserScan
@@ -90,12 +91,6 @@ class PySink:
         pass
 
 
-def wait_for(cond: Callable[[], bool], timeout: float, what: str) -> None:
-    deadline = time.monotonic() + timeout
-    while not cond():
-        if time.monotonic() > deadline:
-            raise SystemExit(f"bench_sim: timed out waiting for {what} (logs/bench_sim_*.log)")
-        time.sleep(0.02)
 
 
 def run(subscriber: str) -> dict:
@@ -110,7 +105,7 @@ def run(subscriber: str) -> dict:
         sink = CppSink() if subscriber == "cpp" else PySink()
         rospy.Subscriber("/simulator/stats", String, lambda m: stats.update(json.loads(m.data)))
         rospy.Subscriber("/camera_renderer/stats", String, lambda m: camera.append(json.loads(m.data)))
-        wait_for(lambda: sink.sim_time() >= WARMUP, 90, "the simulation to start")
+        wait_until(lambda: sink.sim_time() >= WARMUP, f"the simulation to start (logs/bench_sim_{subscriber}.log)", 90)
         pids = {n: node_pid(f"/{n}", "/bench_sim") for n in NODES}
         pids["subscriber"] = sink.pid()
         pids["rosmaster"] = int(rosgraph.Master("/bench_sim").getPid())

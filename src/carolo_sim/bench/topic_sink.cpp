@@ -44,22 +44,25 @@ class Sink {
     }, ros::VoidConstPtr(), hints));
   }
 
+  template <class V>
+  static void writeObject(std::ostringstream& json, const std::map<std::string, V>& values) {
+    json << "{";
+    const char* sep = "";
+    for (const auto& [key, value] : values) {
+      json << sep << "\"" << key << "\": " << value;
+      sep = ", ";
+    }
+    json << "}";
+  }
+
   void report() {
     std::ostringstream json;
     json.precision(12);
-    json << "{\"counts\": {";
-    const char* sep = "";
-    for (const auto& [topic, n] : counts_) {
-      json << sep << "\"" << topic << "\": " << n;
-      sep = ", ";
-    }
-    json << "}, \"last_stamp\": {";
-    sep = "";
-    for (const auto& [topic, t] : last_stamp_) {
-      json << sep << "\"" << topic << "\": " << t;
-      sep = ", ";
-    }
-    json << "}}";
+    json << "{\"counts\": ";
+    writeObject(json, counts_);
+    json << ", \"last_stamp\": ";
+    writeObject(json, last_stamp_);
+    json << "}";
     std_msgs::String s;
     s.data = json.str();
     pub_.publish(s);

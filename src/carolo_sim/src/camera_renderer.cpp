@@ -125,8 +125,9 @@ void CameraRenderer::render(const cv::Matx44d& T_world_cam, const cv::Matx44d* T
   rgb.create(size, CV_8UC3);
   cv::cvtColor(gray_, rgb, cv::COLOR_GRAY2RGB);
   if (T_world_base != nullptr && options_.body_radius > 0.0) drawBody(rgb, T_cam_world, *T_world_base);
+  const cv::Vec3d cam_pos(T_world_cam(0, 3), T_world_cam(1, 3), T_world_cam(2, 3));
   for (const Box& box : boxes_) {
-    if (mayBeVisible(T_cam_world, box)) drawBox(rgb, T_cam_world, box);
+    if (mayBeVisible(T_cam_world, box)) drawBox(rgb, T_cam_world, cam_pos, box);
   }
   addNoise(rgb);
 }
@@ -173,7 +174,8 @@ bool CameraRenderer::mayBeVisible(const cv::Matx44d& T_cam_world, const Box& box
   return centre[2] > -radius && cv::norm(centre) < options_.max_view_distance + radius;
 }
 
-void CameraRenderer::drawBox(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const Box& box) const {
+void CameraRenderer::drawBox(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const cv::Vec3d& cam_pos,
+                             const Box& box) const {
   const double c = std::cos(box.yaw), s = std::sin(box.yaw);
   const double hl = box.length / 2, hw = box.width / 2;
   const double local[4][2] = {{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}};
@@ -185,7 +187,6 @@ void CameraRenderer::drawBox(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const
   }
   std::vector<std::vector<cv::Vec3d>> faces{top};
   for (int i = 0; i < 4; ++i) faces.push_back({bottom[i], bottom[(i + 1) % 4], top[(i + 1) % 4], top[i]});
-  const cv::Vec3d cam_pos = apply(invertRigid(T_cam_world), {0.0, 0.0, 0.0});
   const cv::Vec3d centre(box.x, box.y, box.height / 2);
   struct Visible {
     double distance;

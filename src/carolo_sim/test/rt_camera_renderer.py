@@ -12,7 +12,6 @@ import os
 import subprocess
 import tempfile
 import threading
-import time
 import unittest
 from pathlib import Path
 
@@ -21,6 +20,7 @@ import roslib.packages
 import rospkg
 import rospy
 import rostest
+from carolo_bringup.waiting import wait_until
 from carolo_sim.camera_scene import camera_scene, renderer_from_scene
 from carolo_sim.config import load_robot_config
 from carolo_sim.geometry import matrix_to_quat, planar, rpy_to_matrix
@@ -41,12 +41,6 @@ def pose_msg(T: np.ndarray) -> Pose:
     return p
 
 
-def wait_until(cond, what: str, timeout: float = WALL_TIMEOUT) -> None:
-    deadline = time.monotonic() + timeout
-    while not cond():
-        if time.monotonic() > deadline or rospy.is_shutdown():
-            raise AssertionError(f"timed out waiting for {what}")
-        time.sleep(0.01)
 
 
 class Camera:
@@ -62,7 +56,8 @@ class Camera:
         rospy.Subscriber(f"{ns}camera/image_raw", Image, self._on_image, queue_size=50, buff_size=1 << 24)
         rospy.Subscriber(f"{ns}camera/camera_info", CameraInfo, self._on_info, queue_size=50)
         self.pub = rospy.Publisher(f"{ns}simulator/camera_trigger", PoseArray, queue_size=50)
-        wait_until(lambda: self.pub.get_num_connections() > 0, f"{ns}camera_renderer to subscribe its trigger")
+        wait_until(lambda: self.pub.get_num_connections() > 0, f"{ns}camera_renderer to subscribe its trigger",
+                   WALL_TIMEOUT)
 
     def _on_image(self, m: Image) -> None:
         with self.lock:
@@ -81,7 +76,7 @@ class Camera:
         if n_poses != 2:
             return None
         key = round(t, 6)
-        wait_until(lambda: key in self.frames and key in self.infos, f"the frame of t={t}")
+        wait_until(lambda: key in self.frames and key in self.infos, f"the frame of t={t}", WALL_TIMEOUT)
         img = self.frames[key]
         return np.frombuffer(img.data, np.uint8).reshape(img.height, img.width, 3)
 

@@ -5,13 +5,13 @@ from __future__ import annotations
 import json
 import math
 import threading
-import time
 import unittest
 from collections import defaultdict
 
 import rospy
 import rostest
 import tf2_ros
+from carolo_bringup.waiting import wait_until
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock, Log
@@ -30,12 +30,6 @@ def wait_sim(seconds: float) -> None:
     wait_until(lambda: rospy.get_time() >= t + seconds, what="sim time to advance")
 
 
-def wait_until(cond, timeout: float = WALL_TIMEOUT, what: str = "") -> None:
-    deadline = time.monotonic() + timeout
-    while not cond():
-        if time.monotonic() > deadline or rospy.is_shutdown():
-            raise AssertionError(f"timed out waiting for {what}")
-        time.sleep(0.01)
 
 
 class SimulatorTest(unittest.TestCase):

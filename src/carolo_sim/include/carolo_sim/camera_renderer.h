@@ -74,7 +74,7 @@ class CameraRenderer {
   void fillWorldPolygon(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const std::vector<cv::Vec3d>& poly,
                         const cv::Scalar& color) const;
   bool mayBeVisible(const cv::Matx44d& T_cam_world, const Box& box) const;
-  void drawBox(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const Box& box) const;
+  void drawBox(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const cv::Vec3d& cam_pos, const Box& box) const;
   void drawBody(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const cv::Matx44d& T_world_base) const;
   void addNoise(cv::Mat& rgb);
 

@@ -7,6 +7,7 @@ right border lane_width to its right (lane widths are measured between marking c
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -123,10 +124,18 @@ class Track:
     def project(self, x: np.ndarray | float, y: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
         """Arc length and signed left offset from the centre line of the nearest centre-line point."""
         px, py = np.atleast_1d(np.asarray(x, float)), np.atleast_1d(np.asarray(y, float))
+        best_s, best_off, _, _ = self._nearest(px, py, range(len(self.segments)))
+        return best_s, best_off
+
+    def _nearest(self, px: np.ndarray, py: np.ndarray, segments: Iterable[int]
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Arc length, left offset, distance and segment of the nearest point on the given segments."""
         best_s = np.zeros_like(px)
         best_off = np.zeros_like(px)
         best_dist = np.full_like(px, np.inf)
-        for seg in self.segments:
+        best_seg = np.zeros(px.shape, int)
+        for i in segments:
+            seg = self.segments[i]
             along, off = seg.project(px, py)
             sx, sy, _ = seg.pose(along)
             dist = np.hypot(px - sx, py - sy)
@@ -134,7 +143,8 @@ class Track:
             best_s[better] = seg.s0 + along[better]
             best_off[better] = off[better]
             best_dist[better] = dist[better]
-        return best_s, best_off
+            best_seg[better] = i
+        return best_s, best_off, best_dist, best_seg
 
     def project_near(self, x: float, y: float, segment: int | None) -> tuple[float, float, int]:
         """project() of one point that moves along the course: only the segment of its last
@@ -142,21 +152,14 @@ class Track:
         whole course is searched without a last segment, or when the point is more than two lane
         widths from these. Returns arc length, left offset and the segment."""
         n = len(self.segments)
+        px, py = np.array([x], float), np.array([y], float)
         if segment is not None:
             near = {(segment + d) % n if self.closed else min(max(segment + d, 0), n - 1) for d in (-1, 0, 1)}
-            best = (math.inf, 0.0, 0.0, segment)
-            px, py = np.array([x], float), np.array([y], float)
-            for i in sorted(near):
-                seg = self.segments[i]
-                along, off = seg.project(px, py)
-                sx, sy, _ = seg.pose(along)
-                dist = math.hypot(x - float(sx[0]), y - float(sy[0]))
-                if dist < best[0] - 1e-12:
-                    best = (dist, seg.s0 + float(along[0]), float(off[0]), i)
-            if best[0] <= 2 * self.lane_width:
-                return best[1], best[2], best[3]
-        s, off = self.project(x, y)
-        return float(s[0]), float(off[0]), int(self._segment_index(s)[0])
+            s, off, dist, seg = self._nearest(px, py, sorted(near))
+            if dist[0] <= 2 * self.lane_width:
+                return float(s[0]), float(off[0]), int(seg[0])
+        s, off, _, seg = self._nearest(px, py, range(n))
+        return float(s[0]), float(off[0]), int(seg[0])
 
     def sample(self, step: float = 0.05, offset: float = 0.0) -> np.ndarray:
         """Polyline (N×2) along the course at a lateral offset."""

@@ -192,12 +192,11 @@ class SimWorld:
             if j not in self.wheel_joints:
                 self.bc.setJointMotorControl2(self.robot, j, pb.VELOCITY_CONTROL, force=0)
         info = self.bc.getDynamicsInfo(self.robot, -1)
-        self._com_in_base = transform(info[3], info[4])
         self._base_in_com_pq = pb.invertTransform(info[3], info[4])
         self._footprint_in_base_pq = ((0.0, 0.0, -self.base_z), (0.0, 0.0, 0.0, 1.0))
         # from the centre of mass to the base_footprint origin, in the base frame
-        c = self._com_in_base[:3, 3]
-        self._com_to_footprint = (-float(c[0]), -float(c[1]), -self.base_z - float(c[2]))
+        com = info[3]
+        self._com_to_footprint = (-com[0], -com[1], -self.base_z - com[2])
         self.link_offsets_pq = self._fixed_link_offsets()
 
     def _fixed_link_offsets(self) -> dict[str, Pose]:
