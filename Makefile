@@ -22,7 +22,7 @@ sim: build
 
 # the simulator with the ground-truth oracle driver: lap time, real-time factor, sensor rates
 sim-oracle: build
-	@bash tools/run.sh rosrun carolo_bringup run_lap $(SCENARIO) --laps $(LAPS)
+	@bash tools/run.sh rosrun carolo_eval run_lap $(SCENARIO) --laps $(LAPS)
 
 test: build
 	@bash tools/run.sh python -m pytest $(PYTEST_ARGS)
@@ -34,7 +34,7 @@ lint: bootstrap
 	@bash tools/run.sh ruff check src tests tools
 
 screenshot: build
-	@bash tools/run.sh rosrun carolo_bringup screenshot $(SCENARIO) --out logs/screenshot.png
+	@bash tools/run.sh rosrun carolo_eval screenshot $(SCENARIO) --out logs/screenshot.png
 
 clean:
 	rm -rf build devel logs

@@ -7,7 +7,8 @@ catkin_python_setup()
 
 catkin_package(CATKIN_DEPENDS rospy carolo_msgs nav_msgs std_msgs rosgraph_msgs)
 
-catkin_install_python(PROGRAMS nodes/tester scripts/run_scenario scripts/bag_metrics
+catkin_install_python(PROGRAMS nodes/tester nodes/road_evaluation scripts/run_scenario scripts/bag_metrics
+  scripts/offline_lap scripts/replay_check scripts/bag_goal_quality scripts/odometry_test scripts/run_lap scripts/screenshot
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

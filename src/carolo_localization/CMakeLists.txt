@@ -7,7 +7,6 @@ catkin_package()
 
 catkin_install_python(PROGRAMS
   nodes/ekf_node
-  scripts/odometry_test.py
   bench/bench_ekf.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

@@ -32,7 +32,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_camera_renderer carolo_sim_camera gtest_main)
 endif()
 
-catkin_install_python(PROGRAMS nodes/simulator nodes/oracle_driver nodes/camera_renderer_py nodes/random_scenario
+catkin_install_python(PROGRAMS nodes/simulator nodes/oracle_driver nodes/camera_renderer_py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS carolo_sim_camera camera_renderer
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -7,8 +7,8 @@ catkin_python_setup()
 
 catkin_package(CATKIN_DEPENDS rospy carolo_msgs sensor_msgs geometry_msgs nav_msgs std_msgs)
 
-catkin_install_python(PROGRAMS nodes/road_detection nodes/road_evaluation nodes/road_record_evaluation
-  scripts/offline_lap scripts/replay_check bench/bench_road_detection.py
+catkin_install_python(PROGRAMS nodes/road_detection nodes/road_record_evaluation
+  bench/bench_road_detection.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import sys
 
-from carolo_bringup.bench_util import run_cpp_bench
+from carolo_testing.bench_util import run_cpp_bench
 
 GOAL_MS = 2.0
 ITERATIONS = 500

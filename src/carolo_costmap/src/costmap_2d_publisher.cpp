@@ -2,16 +2,12 @@
 
 #include <map_msgs/OccupancyGridUpdate.h>
 
-namespace carolo_costmap
-{
-namespace
-{
-std::array<int8_t, 256> makeTranslationTable()
-{
+namespace carolo_costmap {
+namespace {
+std::array<int8_t, 256> makeTranslationTable() {
   std::array<int8_t, 256> table{};
   table[FREE_SPACE] = 0;
-  for (int i = 1; i < INSCRIBED_INFLATED_OBSTACLE; ++i)
-    table[i] = static_cast<int8_t>(1 + (97 * (i - 1)) / 251);
+  for (int i = 1; i < INSCRIBED_INFLATED_OBSTACLE; ++i) table[i] = static_cast<int8_t>(1 + (97 * (i - 1)) / 251);
   table[INSCRIBED_INFLATED_OBSTACLE] = 99;
   table[LETHAL_OBSTACLE] = 100;
   table[NO_INFORMATION] = -1;
@@ -21,49 +17,41 @@ std::array<int8_t, 256> makeTranslationTable()
 const std::array<int8_t, 256> kTranslationTable = makeTranslationTable();
 }  // namespace
 
-int8_t costToOccupancy(unsigned char cost)
-{
+int8_t costToOccupancy(unsigned char cost) {
   return kTranslationTable[cost];
 }
 
 void fillOccupancyData(const Costmap2D& costmap, unsigned int x0, unsigned int y0, unsigned int xn, unsigned int yn,
-                       std::vector<int8_t>& data)
-{
+                       std::vector<int8_t>& data) {
   data.resize(static_cast<size_t>(xn - x0) * (yn - y0));
   const unsigned char* cells = costmap.getCharMap();
   size_t i = 0;
-  for (unsigned int y = y0; y < yn; ++y)
-  {
+  for (unsigned int y = y0; y < yn; ++y) {
     const unsigned char* row = cells + costmap.getIndex(x0, y);
-    for (unsigned int x = 0; x < xn - x0; ++x)
-      data[i++] = kTranslationTable[row[x]];
+    for (unsigned int x = 0; x < xn - x0; ++x) data[i++] = kTranslationTable[row[x]];
   }
 }
 
 Costmap2DPublisher::Costmap2DPublisher(ros::NodeHandle* ros_node, Costmap2D* costmap, std::string global_frame,
                                        std::string topic_name, bool always_send_full_costmap)
-  : node_(ros_node)
-  , costmap_(costmap)
-  , global_frame_(std::move(global_frame))
-  , x0_(0)
-  , xn_(0)
-  , y0_(0)
-  , yn_(0)
-  , saved_origin_x_(0.0)
-  , saved_origin_y_(0.0)
-  , active_(false)
-  , always_send_full_costmap_(always_send_full_costmap)
-{
+    : node_(ros_node),
+      costmap_(costmap),
+      global_frame_(std::move(global_frame)),
+      x0_(0),
+      xn_(0),
+      y0_(0),
+      yn_(0),
+      saved_origin_x_(0.0),
+      saved_origin_y_(0.0),
+      active_(false),
+      always_send_full_costmap_(always_send_full_costmap) {
   costmap_pub_ = node_->advertise<nav_msgs::OccupancyGrid>(topic_name, 1, true);
   costmap_update_pub_ = node_->advertise<map_msgs::OccupancyGridUpdate>(topic_name + "_updates", 1);
 }
 
-void Costmap2DPublisher::updateBounds(unsigned int x0, unsigned int xn, unsigned int y0, unsigned int yn)
-{
-  if (xn <= x0 || yn <= y0)
-    return;
-  if (xn_ <= x0_ || yn_ <= y0_)
-  {
+void Costmap2DPublisher::updateBounds(unsigned int x0, unsigned int xn, unsigned int y0, unsigned int yn) {
+  if (xn <= x0 || yn <= y0) return;
+  if (xn_ <= x0_ || yn_ <= y0_) {
     x0_ = x0;
     xn_ = xn;
     y0_ = y0;
@@ -76,8 +64,7 @@ void Costmap2DPublisher::updateBounds(unsigned int x0, unsigned int xn, unsigned
   yn_ = std::max(yn, yn_);
 }
 
-void Costmap2DPublisher::prepareGrid()
-{
+void Costmap2DPublisher::prepareGrid() {
   grid_.header.frame_id = global_frame_;
   grid_.header.stamp = ros::Time::now();
   grid_.info.resolution = static_cast<float>(costmap_->getResolution());
@@ -92,10 +79,8 @@ void Costmap2DPublisher::prepareGrid()
   fillOccupancyData(*costmap_, 0, 0, grid_.info.width, grid_.info.height, grid_.data);
 }
 
-void Costmap2DPublisher::publishCostmap()
-{
-  if (costmap_pub_.getNumSubscribers() == 0 && costmap_update_pub_.getNumSubscribers() == 0)
-  {
+void Costmap2DPublisher::publishCostmap() {
+  if (costmap_pub_.getNumSubscribers() == 0 && costmap_update_pub_.getNumSubscribers() == 0) {
     // Nobody listens: skip the conversion, and send a full grid to whoever subscribes later.
     active_ = false;
     x0_ = xn_ = y0_ = yn_ = 0;
@@ -104,13 +89,10 @@ void Costmap2DPublisher::publishCostmap()
   const float resolution = static_cast<float>(costmap_->getResolution());
   if (always_send_full_costmap_ || !active_ || grid_.info.resolution != resolution ||
       grid_.info.width != costmap_->getSizeInCellsX() || grid_.info.height != costmap_->getSizeInCellsY() ||
-      saved_origin_x_ != costmap_->getOriginX() || saved_origin_y_ != costmap_->getOriginY())
-  {
+      saved_origin_x_ != costmap_->getOriginX() || saved_origin_y_ != costmap_->getOriginY()) {
     prepareGrid();
     costmap_pub_.publish(grid_);
-  }
-  else if (x0_ < xn_ && y0_ < yn_)
-  {
+  } else if (x0_ < xn_ && y0_ < yn_) {
     map_msgs::OccupancyGridUpdate update;
     update.header.stamp = ros::Time::now();
     update.header.frame_id = global_frame_;

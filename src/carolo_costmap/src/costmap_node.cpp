@@ -4,18 +4,14 @@
 #include <ros/ros.h>
 #include <tf2_ros/transform_listener.h>
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
   ros::init(argc, argv, "costmap_node");
   tf2_ros::Buffer buffer(ros::Duration(10.0));
   tf2_ros::TransformListener listener(buffer);
   std::unique_ptr<carolo_costmap::Costmap2DROS> costmap;
-  try
-  {
+  try {
     costmap.reset(new carolo_costmap::Costmap2DROS("costmap", buffer));
-  }
-  catch (const std::exception& e)
-  {
+  } catch (const std::exception& e) {
     ROS_FATAL("costmap_node: cannot start: %s", e.what());
     return 1;
   }

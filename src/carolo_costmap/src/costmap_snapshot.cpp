@@ -3,10 +3,8 @@
 #include <cstddef>
 #include <mutex>
 
-namespace carolo_costmap
-{
-void snapshotCostmap(Costmap2D& costmap, CostmapSnapshot& snapshot)
-{
+namespace carolo_costmap {
+void snapshotCostmap(Costmap2D& costmap, CostmapSnapshot& snapshot) {
   std::lock_guard<Costmap2D::mutex_t> lock(*costmap.getMutex());
   snapshot.size_x = costmap.getSizeInCellsX();
   snapshot.size_y = costmap.getSizeInCellsY();

@@ -1,17 +1,15 @@
 #include <carolo_costmap/inflation_layer.h>
 #include <carolo_costmap/params.h>
 
-#include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
+#include <pluginlib/class_list_macros.hpp>
 
 #include <limits>
 
 PLUGINLIB_EXPORT_CLASS(carolo_costmap::InflationLayer, carolo_costmap::Layer)
 
-namespace carolo_costmap
-{
-void InflationLayer::onInitialize()
-{
+namespace carolo_costmap {
+void InflationLayer::onInitialize() {
   ros::NodeHandle nh("~/" + name_);
   enabled_ = readParam(nh, "enabled", true);
   inflation_radius_ = readParamInRange(nh, "inflation_radius", 0.55, 0.0, 100.0);
@@ -21,46 +19,37 @@ void InflationLayer::onInitialize()
   configureInflater();
 }
 
-void InflationLayer::configureInflater()
-{
+void InflationLayer::configureInflater() {
   std::lock_guard<std::recursive_mutex> lock(mutex_);
-  if (layered_costmap_ == nullptr)
-    return;
+  if (layered_costmap_ == nullptr) return;
   const double resolution = layered_costmap_->getCostmap()->getResolution();
-  if (resolution <= 0.0)
-    return;  // The master grid is sized later; matchSize() configures again.
+  if (resolution <= 0.0) return;  // The master grid is sized later; matchSize() configures again.
   inflater_.configure(resolution, inflation_radius_, layered_costmap_->getInscribedRadius(), cost_scaling_factor_,
                       inflate_unknown_);
   need_reinflation_ = true;
 }
 
-void InflationLayer::setInflationParameters(double inflation_radius, double cost_scaling_factor)
-{
+void InflationLayer::setInflationParameters(double inflation_radius, double cost_scaling_factor) {
   inflation_radius_ = inflation_radius;
   cost_scaling_factor_ = cost_scaling_factor;
   configureInflater();
 }
 
-void InflationLayer::matchSize()
-{
+void InflationLayer::matchSize() {
   configureInflater();
 }
 
-void InflationLayer::onFootprintChanged()
-{
+void InflationLayer::onFootprintChanged() {
   configureInflater();
 }
 
-void InflationLayer::reset()
-{
+void InflationLayer::reset() {
   need_reinflation_ = true;
 }
 
 void InflationLayer::updateBounds(double /*robot_x*/, double /*robot_y*/, double /*robot_yaw*/, double* min_x,
-                                  double* min_y, double* max_x, double* max_y)
-{
-  if (need_reinflation_)
-  {
+                                  double* min_y, double* max_x, double* max_y) {
+  if (need_reinflation_) {
     last_min_x_ = *min_x;
     last_min_y_ = *min_y;
     last_max_x_ = *max_x;
@@ -85,11 +74,9 @@ void InflationLayer::updateBounds(double /*robot_x*/, double /*robot_y*/, double
   last_max_y_ = tmp_max_y;
 }
 
-void InflationLayer::updateCosts(Costmap2D& master_grid, int min_i, int min_j, int max_i, int max_j)
-{
+void InflationLayer::updateCosts(Costmap2D& master_grid, int min_i, int min_j, int max_i, int max_j) {
   std::lock_guard<std::recursive_mutex> lock(mutex_);
-  if (!enabled_ || inflation_radius_ == 0.0)
-    return;
+  if (!enabled_ || inflation_radius_ == 0.0) return;
   inflater_.inflate(master_grid, min_i, min_j, max_i, max_j);
 }
 }  // namespace carolo_costmap

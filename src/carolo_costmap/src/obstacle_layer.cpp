@@ -3,22 +3,18 @@
 #include <carolo_costmap/obstacle_layer.h>
 #include <carolo_costmap/params.h>
 
-#include <pluginlib/class_list_macros.hpp>
 #include <sensor_msgs/point_cloud_conversion.h>
+#include <pluginlib/class_list_macros.hpp>
 
 #include <boost/bind/bind.hpp>
 #include <sstream>
 
 PLUGINLIB_EXPORT_CLASS(carolo_costmap::ObstacleLayer, carolo_costmap::Layer)
 
-namespace carolo_costmap
-{
-namespace
-{
-const char* failureReasonText(tf2_ros::FilterFailureReason reason)
-{
-  switch (reason)
-  {
+namespace carolo_costmap {
+namespace {
+const char* failureReasonText(tf2_ros::FilterFailureReason reason) {
+  switch (reason) {
     case tf2_ros::filter_failure_reasons::OutTheBack:
       return "its stamp is older than the transforms in the tf buffer";
     case tf2_ros::filter_failure_reasons::EmptyFrameID:
@@ -28,31 +24,26 @@ const char* failureReasonText(tf2_ros::FilterFailureReason reason)
   }
 }
 
-std::vector<std::string> splitSources(const std::string& sources)
-{
+std::vector<std::string> splitSources(const std::string& sources) {
   std::istringstream ss(sources);
   std::vector<std::string> names;
   std::string name;
-  while (ss >> name)
-    names.push_back(name);
+  while (ss >> name) names.push_back(name);
   return names;
 }
 }  // namespace
 
-ObstacleLayer::~ObstacleLayer()
-{
+ObstacleLayer::~ObstacleLayer() {
   // Filters reference the subscribers; drop them first.
   observation_notifiers_.clear();
   observation_subscribers_.clear();
 }
 
-void ObstacleLayer::warnDropped(const std::string& topic, const std::string& what) const
-{
+void ObstacleLayer::warnDropped(const std::string& topic, const std::string& what) const {
   ROS_WARN_THROTTLE(5.0, "%s: message on '%s' dropped: %s", name_.c_str(), topic.c_str(), what.c_str());
 }
 
-void ObstacleLayer::onInitialize()
-{
+void ObstacleLayer::onInitialize() {
   ros::NodeHandle nh("~/" + name_);
   ros::NodeHandle g_nh;
   rolling_window_ = layered_costmap_->isRolling();
@@ -70,8 +61,7 @@ void ObstacleLayer::onInitialize()
   CostmapLayer::matchSize();
   current_ = true;
 
-  for (const std::string& source : splitSources(sources))
-  {
+  for (const std::string& source : splitSources(sources)) {
     ros::NodeHandle source_node(nh, source);
     const std::string topic = readParam<std::string>(source_node, "topic", source);
     const std::string sensor_frame = readParam<std::string>(source_node, "sensor_frame", "");
@@ -95,26 +85,22 @@ void ObstacleLayer::onInitialize()
     if (inf_is_valid && data_type != "LaserScan")
       ROS_WARN("%s: inf_is_valid only applies to LaserScan sources; ignored for '%s'", name_.c_str(), source.c_str());
 
-    auto buffer = std::make_shared<ObservationBuffer>(topic, observation_keep_time, expected_update_rate,
-                                                      min_obstacle_height, max_obstacle_height, obstacle_range,
-                                                      raytrace_range, *tf_, global_frame_, sensor_frame,
-                                                      transform_tolerance);
+    auto buffer = std::make_shared<ObservationBuffer>(
+        topic, observation_keep_time, expected_update_rate, min_obstacle_height, max_obstacle_height, obstacle_range,
+        raytrace_range, *tf_, global_frame_, sensor_frame, transform_tolerance);
     observation_buffers_.push_back(buffer);
-    if (marking)
-      marking_buffers_.push_back(buffer);
-    if (clearing)
-      clearing_buffers_.push_back(buffer);
+    if (marking) marking_buffers_.push_back(buffer);
+    if (clearing) clearing_buffers_.push_back(buffer);
 
     ROS_DEBUG("%s: source %s on %s (%s), marking %d clearing %d", name_.c_str(), source.c_str(), topic.c_str(),
               data_type.c_str(), marking, clearing);
 
     const uint32_t queue_size = 50;
     auto on_failure = [this, topic](const std::string& reason) { warnDropped(topic, reason); };
-    if (data_type == "LaserScan")
-    {
+    if (data_type == "LaserScan") {
       auto sub = std::make_shared<message_filters::Subscriber<sensor_msgs::LaserScan> >(g_nh, topic, 50);
       auto filter = std::make_shared<tf2_ros::MessageFilter<sensor_msgs::LaserScan> >(*sub, *tf_, global_frame_,
-                                                                                       queue_size, g_nh);
+                                                                                      queue_size, g_nh);
       const bool valid_inf = inf_is_valid;
       filter->registerCallback(boost::function<void(const sensor_msgs::LaserScanConstPtr&)>(
           [this, buffer, valid_inf](const sensor_msgs::LaserScanConstPtr& m) {
@@ -130,12 +116,10 @@ void ObstacleLayer::onInitialize()
       observation_subscribers_.push_back(sub);
       observation_notifiers_.push_back(filter);
       resubscribers_.push_back([sub]() { sub->subscribe(); });
-    }
-    else if (data_type == "PointCloud2")
-    {
+    } else if (data_type == "PointCloud2") {
       auto sub = std::make_shared<message_filters::Subscriber<sensor_msgs::PointCloud2> >(g_nh, topic, 50);
       auto filter = std::make_shared<tf2_ros::MessageFilter<sensor_msgs::PointCloud2> >(*sub, *tf_, global_frame_,
-                                                                                         queue_size, g_nh);
+                                                                                        queue_size, g_nh);
       filter->registerCallback(boost::function<void(const sensor_msgs::PointCloud2ConstPtr&)>(
           [this, buffer](const sensor_msgs::PointCloud2ConstPtr& m) { pointCloud2Callback(m, buffer); }));
       filter->registerFailureCallback(
@@ -145,12 +129,10 @@ void ObstacleLayer::onInitialize()
       observation_subscribers_.push_back(sub);
       observation_notifiers_.push_back(filter);
       resubscribers_.push_back([sub]() { sub->subscribe(); });
-    }
-    else
-    {
+    } else {
       auto sub = std::make_shared<message_filters::Subscriber<sensor_msgs::PointCloud> >(g_nh, topic, 50);
       auto filter = std::make_shared<tf2_ros::MessageFilter<sensor_msgs::PointCloud> >(*sub, *tf_, global_frame_,
-                                                                                        queue_size, g_nh);
+                                                                                       queue_size, g_nh);
       filter->registerCallback(boost::function<void(const sensor_msgs::PointCloudConstPtr&)>(
           [this, buffer](const sensor_msgs::PointCloudConstPtr& m) { pointCloudCallback(m, buffer); }));
       filter->registerFailureCallback(
@@ -161,73 +143,56 @@ void ObstacleLayer::onInitialize()
       observation_notifiers_.push_back(filter);
       resubscribers_.push_back([sub]() { sub->subscribe(); });
     }
-    if (!sensor_frame.empty())
-      observation_notifiers_.back()->setTargetFrames({ global_frame_, sensor_frame });
+    if (!sensor_frame.empty()) observation_notifiers_.back()->setTargetFrames({global_frame_, sensor_frame});
   }
 }
 
 void ObstacleLayer::laserScanCallback(const sensor_msgs::LaserScanConstPtr& message,
-                                      const std::shared_ptr<ObservationBuffer>& buffer)
-{
-  try
-  {
+                                      const std::shared_ptr<ObservationBuffer>& buffer) {
+  try {
     const std::string dropped = buffer->bufferScan(*message, false);
     if (!dropped.empty())
       ROS_WARN_THROTTLE(5.0, "%s: scan on '%s': %s", name_.c_str(), buffer->topicName().c_str(), dropped.c_str());
-  }
-  catch (const ObservationError& e)
-  {
+  } catch (const ObservationError& e) {
     warnDropped(buffer->topicName(), e.what());
   }
 }
 
 void ObstacleLayer::laserScanValidInfCallback(const sensor_msgs::LaserScanConstPtr& message,
-                                              const std::shared_ptr<ObservationBuffer>& buffer)
-{
-  try
-  {
+                                              const std::shared_ptr<ObservationBuffer>& buffer) {
+  try {
     const std::string dropped = buffer->bufferScan(*message, true);
     if (!dropped.empty())
       ROS_WARN_THROTTLE(5.0, "%s: scan on '%s': %s", name_.c_str(), buffer->topicName().c_str(), dropped.c_str());
-  }
-  catch (const ObservationError& e)
-  {
+  } catch (const ObservationError& e) {
     warnDropped(buffer->topicName(), e.what());
   }
 }
 
 void ObstacleLayer::pointCloud2Callback(const sensor_msgs::PointCloud2ConstPtr& message,
-                                        const std::shared_ptr<ObservationBuffer>& buffer)
-{
-  try
-  {
+                                        const std::shared_ptr<ObservationBuffer>& buffer) {
+  try {
     const std::string dropped = buffer->bufferCloud(*message);
     if (!dropped.empty())
       ROS_WARN_THROTTLE(5.0, "%s: cloud on '%s': %s", name_.c_str(), buffer->topicName().c_str(), dropped.c_str());
-  }
-  catch (const ObservationError& e)
-  {
+  } catch (const ObservationError& e) {
     warnDropped(buffer->topicName(), e.what());
   }
 }
 
 void ObstacleLayer::pointCloudCallback(const sensor_msgs::PointCloudConstPtr& message,
-                                       const std::shared_ptr<ObservationBuffer>& buffer)
-{
+                                       const std::shared_ptr<ObservationBuffer>& buffer) {
   sensor_msgs::PointCloud2 cloud2;
-  if (!sensor_msgs::convertPointCloudToPointCloud2(*message, cloud2))
-  {
+  if (!sensor_msgs::convertPointCloudToPointCloud2(*message, cloud2)) {
     warnDropped(buffer->topicName(), "cannot convert the PointCloud to a PointCloud2");
     return;
   }
   pointCloud2Callback(boost::make_shared<const sensor_msgs::PointCloud2>(cloud2), buffer);
 }
 
-bool ObstacleLayer::getMarkingObservations(std::vector<Observation>& marking_observations) const
-{
+bool ObstacleLayer::getMarkingObservations(std::vector<Observation>& marking_observations) const {
   bool current = true;
-  for (const auto& buffer : marking_buffers_)
-  {
+  for (const auto& buffer : marking_buffers_) {
     buffer->getObservations(marking_observations);
     current = buffer->isCurrent() && current;
   }
@@ -236,11 +201,9 @@ bool ObstacleLayer::getMarkingObservations(std::vector<Observation>& marking_obs
   return current;
 }
 
-bool ObstacleLayer::getClearingObservations(std::vector<Observation>& clearing_observations) const
-{
+bool ObstacleLayer::getClearingObservations(std::vector<Observation>& clearing_observations) const {
   bool current = true;
-  for (const auto& buffer : clearing_buffers_)
-  {
+  for (const auto& buffer : clearing_buffers_) {
     buffer->getObservations(clearing_observations);
     current = buffer->isCurrent() && current;
   }
@@ -250,12 +213,9 @@ bool ObstacleLayer::getClearingObservations(std::vector<Observation>& clearing_o
 }
 
 void ObstacleLayer::updateBounds(double robot_x, double robot_y, double robot_yaw, double* min_x, double* min_y,
-                                 double* max_x, double* max_y)
-{
-  if (rolling_window_)
-    updateOrigin(robot_x - getSizeInMetersX() / 2, robot_y - getSizeInMetersY() / 2);
-  if (!enabled_)
-    return;
+                                 double* max_x, double* max_y) {
+  if (rolling_window_) updateOrigin(robot_x - getSizeInMetersX() / 2, robot_y - getSizeInMetersY() / 2);
+  if (!enabled_) return;
   useExtraBounds(min_x, min_y, max_x, max_y);
 
   std::vector<Observation> marking_observations, clearing_observations;
@@ -263,34 +223,27 @@ void ObstacleLayer::updateBounds(double robot_x, double robot_y, double robot_ya
   current = getClearingObservations(clearing_observations) && current;
   current_ = current;
 
-  const WorldBounds bounds{ min_x, min_y, max_x, max_y };
+  const WorldBounds bounds{min_x, min_y, max_x, max_y};
   // Clear first, then mark, so that one sensor's rays never erase another's (or its own) hits.
-  for (const auto& obs : clearing_observations)
-  {
+  for (const auto& obs : clearing_observations) {
     if (!raytraceFreespace(*this, obs, bounds))
       ROS_WARN_THROTTLE(5.0, "%s: sensor origin (%.2f, %.2f) is outside the costmap; not clearing", name_.c_str(),
                         obs.origin.x, obs.origin.y);
   }
-  for (const auto& obs : marking_observations)
-    markObservation(*this, obs, max_obstacle_height_, bounds);
+  for (const auto& obs : marking_observations) markObservation(*this, obs, max_obstacle_height_, bounds);
 
   updateFootprint(robot_x, robot_y, robot_yaw, min_x, min_y, max_x, max_y);
 }
 
 void ObstacleLayer::updateFootprint(double robot_x, double robot_y, double robot_yaw, double* min_x, double* min_y,
-                                    double* max_x, double* max_y)
-{
-  if (!footprint_clearing_enabled_)
-    return;
+                                    double* max_x, double* max_y) {
+  if (!footprint_clearing_enabled_) return;
   transformFootprint(robot_x, robot_y, robot_yaw, getFootprint(), transformed_footprint_);
-  for (const auto& p : transformed_footprint_)
-    touch(p.x, p.y, min_x, min_y, max_x, max_y);
+  for (const auto& p : transformed_footprint_) touch(p.x, p.y, min_x, min_y, max_x, max_y);
 }
 
-void ObstacleLayer::updateCosts(Costmap2D& master_grid, int min_i, int min_j, int max_i, int max_j)
-{
-  if (!enabled_)
-    return;
+void ObstacleLayer::updateCosts(Costmap2D& master_grid, int min_i, int min_j, int max_i, int max_j) {
+  if (!enabled_) return;
   if (footprint_clearing_enabled_ && !transformed_footprint_.empty())
     setConvexPolygonCost(transformed_footprint_, FREE_SPACE);
   if (combination_method_ == 0)
@@ -299,43 +252,30 @@ void ObstacleLayer::updateCosts(Costmap2D& master_grid, int min_i, int min_j, in
     updateWithMax(master_grid, min_i, min_j, max_i, max_j);
 }
 
-void ObstacleLayer::addStaticObservation(const Observation& obs, bool marking, bool clearing)
-{
-  if (marking)
-    static_marking_observations_.push_back(obs);
-  if (clearing)
-    static_clearing_observations_.push_back(obs);
+void ObstacleLayer::addStaticObservation(const Observation& obs, bool marking, bool clearing) {
+  if (marking) static_marking_observations_.push_back(obs);
+  if (clearing) static_clearing_observations_.push_back(obs);
 }
 
-void ObstacleLayer::clearStaticObservations(bool marking, bool clearing)
-{
-  if (marking)
-    static_marking_observations_.clear();
-  if (clearing)
-    static_clearing_observations_.clear();
+void ObstacleLayer::clearStaticObservations(bool marking, bool clearing) {
+  if (marking) static_marking_observations_.clear();
+  if (clearing) static_clearing_observations_.clear();
 }
 
-void ObstacleLayer::activate()
-{
-  for (auto& resubscribe : resubscribers_)
-    resubscribe();
-  for (auto& buffer : observation_buffers_)
-    buffer->resetLastUpdated();
+void ObstacleLayer::activate() {
+  for (auto& resubscribe : resubscribers_) resubscribe();
+  for (auto& buffer : observation_buffers_) buffer->resetLastUpdated();
 }
 
-void ObstacleLayer::deactivate()
-{
-  for (auto& sub : observation_subscribers_)
-    sub->unsubscribe();
+void ObstacleLayer::deactivate() {
+  for (auto& sub : observation_subscribers_) sub->unsubscribe();
 }
 
-void ObstacleLayer::reset()
-{
+void ObstacleLayer::reset() {
   // No unsubscribe/resubscribe as costmap_2d does: the caller holds the costmap mutex, and
   // unsubscribing waits for running callbacks. The buffered observations are applied again next cycle.
   resetMaps();
-  for (auto& buffer : observation_buffers_)
-    buffer->resetLastUpdated();
+  for (auto& buffer : observation_buffers_) buffer->resetLastUpdated();
   current_ = true;
 }
 }  // namespace carolo_costmap

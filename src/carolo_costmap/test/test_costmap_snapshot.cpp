@@ -12,23 +12,18 @@
 using carolo_costmap::Costmap2D;
 using carolo_costmap::CostmapSnapshot;
 
-namespace
-{
-unsigned char pattern(unsigned int mx, unsigned int my)
-{
+namespace {
+unsigned char pattern(unsigned int mx, unsigned int my) {
   return static_cast<unsigned char>((31 * mx + 7 * my + 3) % 256);
 }
 
-void fillPattern(Costmap2D& map)
-{
+void fillPattern(Costmap2D& map) {
   for (unsigned int my = 0; my < map.getSizeInCellsY(); ++my)
-    for (unsigned int mx = 0; mx < map.getSizeInCellsX(); ++mx)
-      map.setCost(mx, my, pattern(mx, my));
+    for (unsigned int mx = 0; mx < map.getSizeInCellsX(); ++mx) map.setCost(mx, my, pattern(mx, my));
 }
 }  // namespace
 
-TEST(CostmapSnapshot, CopiesGeometryAndCells)
-{
+TEST(CostmapSnapshot, CopiesGeometryAndCells) {
   Costmap2D map(7, 5, 0.1, -0.35, 1.2);
   fillPattern(map);
   CostmapSnapshot snap;
@@ -40,16 +35,14 @@ TEST(CostmapSnapshot, CopiesGeometryAndCells)
   EXPECT_DOUBLE_EQ(snap.origin_y, 1.2);
   ASSERT_EQ(snap.cells.size(), 35u);
   for (unsigned int my = 0; my < 5; ++my)
-    for (unsigned int mx = 0; mx < 7; ++mx)
-      ASSERT_EQ(snap.cells[my * 7 + mx], pattern(mx, my)) << mx << "," << my;
+    for (unsigned int mx = 0; mx < 7; ++mx) ASSERT_EQ(snap.cells[my * 7 + mx], pattern(mx, my)) << mx << "," << my;
 
   // A copy, not a view: later writes to the grid do not show in it.
   map.setCost(2, 3, carolo_costmap::LETHAL_OBSTACLE);
   EXPECT_EQ(snap.cells[3 * 7 + 2], pattern(2, 3));
 }
 
-TEST(CostmapSnapshot, FollowsResizesAndEmptyGrids)
-{
+TEST(CostmapSnapshot, FollowsResizesAndEmptyGrids) {
   Costmap2D map(7, 5, 0.1, 0.0, 0.0);
   CostmapSnapshot snap;
   carolo_costmap::snapshotCostmap(map, snap);
@@ -65,8 +58,7 @@ TEST(CostmapSnapshot, FollowsResizesAndEmptyGrids)
   EXPECT_DOUBLE_EQ(snap.origin_y, -1.0);
   ASSERT_EQ(snap.cells.size(), 6u);
   for (unsigned int my = 0; my < 2; ++my)
-    for (unsigned int mx = 0; mx < 3; ++mx)
-      EXPECT_EQ(snap.cells[my * 3 + mx], pattern(mx, my));
+    for (unsigned int mx = 0; mx < 3; ++mx) EXPECT_EQ(snap.cells[my * 3 + mx], pattern(mx, my));
 
   Costmap2D empty;
   carolo_costmap::snapshotCostmap(empty, snap);
@@ -76,8 +68,7 @@ TEST(CostmapSnapshot, FollowsResizesAndEmptyGrids)
 }
 
 // While another thread holds the costmap's mutex the snapshot waits, then copies what that thread wrote.
-TEST(CostmapSnapshot, WaitsForTheCostmapLock)
-{
+TEST(CostmapSnapshot, WaitsForTheCostmapLock) {
   Costmap2D map(4, 4, 0.05, 0.0, 0.0);
   CostmapSnapshot snap;
   std::unique_lock<Costmap2D::mutex_t> lock(*map.getMutex());
@@ -90,8 +81,7 @@ TEST(CostmapSnapshot, WaitsForTheCostmapLock)
   EXPECT_EQ(snap.cells[2 * 4 + 1], 99);
 }
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }

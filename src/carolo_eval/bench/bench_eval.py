@@ -7,13 +7,11 @@ import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path[:0] = [str(ROOT / "carolo_eval" / "src"), str(ROOT / "carolo_sim" / "src")]
 
-from carolo_bringup.bench_util import machine, write_result  # noqa: E402
-from carolo_eval.metrics import ScenarioEvaluator  # noqa: E402
-from carolo_sim.oracle import OracleDriver  # noqa: E402
-from carolo_sim.track import load_scenario  # noqa: E402
+from carolo_testing.bench_util import machine, write_result
+from carolo_eval.metrics import ScenarioEvaluator
+from carolo_sim.oracle import OracleDriver
+from carolo_course.track import load_scenario
 
 RATE = 50.0
 SPEED = 0.7

@@ -21,8 +21,8 @@ import numpy as np
 import rosbag
 import rospy
 import rostest
-from carolo_sim.faults import FaultSchedule
-from carolo_sim.track import load_scenario
+from carolo_course.faults import FaultSchedule
+from carolo_course.track import load_scenario
 
 ROBOT_WIDTH = 0.449
 MIN_MEAN_SPEED = 0.5

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import rospy
 import rostest
-from carolo_sim.track import load_scenario
+from carolo_course.track import load_scenario
 
 ROBOT_WIDTH = 0.449
 ORACLE_SPEED = 0.7

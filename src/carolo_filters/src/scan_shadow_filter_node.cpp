@@ -6,13 +6,10 @@
 
 #include "carolo_filters/shadow_filter.h"
 
-namespace
-{
-class ScanShadowFilterNode
-{
-public:
-  ScanShadowFilterNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : filter_(readParams(private_nh))
-  {
+namespace {
+class ScanShadowFilterNode {
+ public:
+  ScanShadowFilterNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : filter_(readParams(private_nh)) {
     const auto& p = filter_.params();
     publisher_ = nh.advertise<sensor_msgs::LaserScan>("scan_filtered", 10);
     subscriber_ = nh.subscribe("scan", 10, &ScanShadowFilterNode::onScan, this);
@@ -21,9 +18,8 @@ public:
              p.window, p.remove_shadow_start_point ? ", removing shadow start points" : "");
   }
 
-private:
-  static carolo_filters::ShadowFilterParams readParams(ros::NodeHandle& private_nh)
-  {
+ private:
+  static carolo_filters::ShadowFilterParams readParams(ros::NodeHandle& private_nh) {
     carolo_filters::ShadowFilterParams p;
     private_nh.param("min_angle", p.min_angle, p.min_angle);
     private_nh.param("max_angle", p.max_angle, p.max_angle);
@@ -35,23 +31,20 @@ private:
     return p;
   }
 
-  void onScan(const sensor_msgs::LaserScanConstPtr& scan)
-  {
-    if (!std::isfinite(scan->angle_increment) || scan->angle_increment == 0.0f)
-    {
+  void onScan(const sensor_msgs::LaserScanConstPtr& scan) {
+    if (!std::isfinite(scan->angle_increment) || scan->angle_increment == 0.0f) {
       ROS_WARN_THROTTLE(5.0, "scan_shadow_filter: scan in frame '%s' has angle_increment %f; scan dropped",
                         scan->header.frame_id.c_str(), scan->angle_increment);
       return;
     }
-    if (!scan->intensities.empty() && scan->intensities.size() != scan->ranges.size())
-    {
-      ROS_WARN_THROTTLE(5.0, "scan_shadow_filter: scan in frame '%s' has %zu intensities for %zu ranges; "
-                             "intensities dropped", scan->header.frame_id.c_str(), scan->intensities.size(),
-                        scan->ranges.size());
+    if (!scan->intensities.empty() && scan->intensities.size() != scan->ranges.size()) {
+      ROS_WARN_THROTTLE(5.0,
+                        "scan_shadow_filter: scan in frame '%s' has %zu intensities for %zu ranges; "
+                        "intensities dropped",
+                        scan->header.frame_id.c_str(), scan->intensities.size(), scan->ranges.size());
     }
     sensor_msgs::LaserScan out = *scan;
-    if (out.intensities.size() != out.ranges.size())
-      out.intensities.clear();
+    if (out.intensities.size() != out.ranges.size()) out.intensities.clear();
     filter_.apply(out.ranges, scan->angle_increment, scan->range_min, scan->range_max);
     publisher_.publish(out);
   }
@@ -62,8 +55,7 @@ private:
 };
 }  // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
   ros::init(argc, argv, "scan_shadow_filter");
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");

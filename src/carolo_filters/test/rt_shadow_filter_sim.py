@@ -20,8 +20,8 @@ import numpy as np
 import rospkg
 import rospy
 import rostest
-from carolo_sim.config import load_robot_config
-from carolo_sim.track import load_scenario
+from carolo_course.config import load_robot_config
+from carolo_course.track import load_scenario
 from carolo_sim.world import Box, SimWorld
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import LaserScan

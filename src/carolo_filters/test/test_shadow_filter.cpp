@@ -12,8 +12,7 @@
 using carolo_filters::ShadowFilter;
 using carolo_filters::ShadowFilterParams;
 
-namespace
-{
+namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kBeams = 683;
 constexpr double kAngleMin = -2.0943951;
@@ -21,25 +20,22 @@ constexpr double kIncrement = 2 * 2.0943951 / (kBeams - 1);
 constexpr double kRangeMin = 0.09;
 constexpr double kRangeMax = 4.0;
 
-double beamAngle(int i) { return kAngleMin + i * kIncrement; }
+double beamAngle(int i) {
+  return kAngleMin + i * kIncrement;
+}
 
 // Range along beam angle `a` to the axis-aligned box [x0, x1] x [y0, y1] (slab method), or inf.
-double rayBox(double a, double x0, double x1, double y0, double y1)
-{
+double rayBox(double a, double x0, double x1, double y0, double y1) {
   const double dx = std::cos(a), dy = std::sin(a);
   double t_near = -std::numeric_limits<double>::infinity(), t_far = std::numeric_limits<double>::infinity();
-  const double lo[2] = { x0, y0 }, hi[2] = { x1, y1 }, d[2] = { dx, dy };
-  for (int k = 0; k < 2; ++k)
-  {
-    if (std::fabs(d[k]) < 1e-12)
-    {
-      if (0.0 < lo[k] || 0.0 > hi[k])
-        return std::numeric_limits<double>::infinity();
+  const double lo[2] = {x0, y0}, hi[2] = {x1, y1}, d[2] = {dx, dy};
+  for (int k = 0; k < 2; ++k) {
+    if (std::fabs(d[k]) < 1e-12) {
+      if (0.0 < lo[k] || 0.0 > hi[k]) return std::numeric_limits<double>::infinity();
       continue;
     }
     double t0 = lo[k] / d[k], t1 = hi[k] / d[k];
-    if (t0 > t1)
-      std::swap(t0, t1);
+    if (t0 > t1) std::swap(t0, t1);
     t_near = std::max(t_near, t0);
     t_far = std::min(t_far, t1);
   }
@@ -47,8 +43,7 @@ double rayBox(double a, double x0, double x1, double y0, double y1)
 }
 
 // Range to a wall x = wall_x (only ahead), or inf.
-double rayWall(double a, double wall_x)
-{
+double rayWall(double a, double wall_x) {
   const double c = std::cos(a);
   return c > 1e-9 ? wall_x / c : std::numeric_limits<double>::infinity();
 }
@@ -56,41 +51,32 @@ double rayWall(double a, double wall_x)
 // laser_filters' rule written the slow, obvious way: Cartesian points, the angle at p_i between the
 // outgoing ray and the vector from p_j to p_i by acos of the dot product, std::set of deletions.
 // A no-return neighbour (+inf, beyond range_max) stands for a point at range_max.
-std::set<int> referenceRemoved(const std::vector<float>& r, const ShadowFilterParams& p)
-{
+std::set<int> referenceRemoved(const std::vector<float>& r, const ShadowFilterParams& p) {
   const int n = static_cast<int>(r.size());
   auto valid = [&](int k) { return std::isfinite(r[k]) && r[k] >= kRangeMin && r[k] <= kRangeMax; };
   auto partner = [&](int k) { return valid(k) ? static_cast<double>(r[k]) : (r[k] > kRangeMax ? kRangeMax : -1.0); };
   std::set<int> removed;
-  for (int i = 0; i < n; ++i)
-  {
-    if (!valid(i))
-      continue;
+  for (int i = 0; i < n; ++i) {
+    if (!valid(i)) continue;
     const double pix = r[i] * std::cos(beamAngle(i)), piy = r[i] * std::sin(beamAngle(i));
-    for (int j = i - p.window; j <= i + p.window; ++j)
-    {
-      if (j == i || j < 0 || j >= n || partner(j) < 0.0)
-        continue;
+    for (int j = i - p.window; j <= i + p.window; ++j) {
+      if (j == i || j < 0 || j >= n || partner(j) < 0.0) continue;
       const double rj = partner(j);
       const double pjx = rj * std::cos(beamAngle(j)), pjy = rj * std::sin(beamAngle(j));
       const double vx = pix - pjx, vy = piy - pjy;
       const double cosine = (vx * pix + vy * piy) / (std::hypot(vx, vy) * std::hypot(pix, piy));
       const double angle = std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / kPi;
-      if (angle < p.min_angle || angle > p.max_angle)
-      {
+      if (angle < p.min_angle || angle > p.max_angle) {
         for (int k = std::max(0, i - p.neighbors); k <= std::min(n - 1, i + p.neighbors); ++k)
-          if (valid(k) && r[k] > r[i])
-            removed.insert(k);
-        if (p.remove_shadow_start_point)
-          removed.insert(i);
+          if (valid(k) && r[k] > r[i]) removed.insert(k);
+        if (p.remove_shadow_start_point) removed.insert(i);
       }
     }
   }
   return removed;
 }
 
-struct BoxScene
-{
+struct BoxScene {
   std::vector<float> ranges;
   std::vector<int> box_beams;   // the beams that see the box
   std::vector<int> veil_beams;  // mixed pixels inserted beside the box
@@ -98,26 +84,22 @@ struct BoxScene
 
 // A 0.4 x 0.4 m box 1.2 m ahead of the lidar in front of a wall 3.5 m ahead; beside both box
 // edges `veil` beams return a range between box and wall (the mixed-pixel effect).
-BoxScene boxScene(int veil)
-{
+BoxScene boxScene(int veil) {
   BoxScene scene;
   scene.ranges.resize(kBeams);
-  for (int i = 0; i < kBeams; ++i)
-  {
+  for (int i = 0; i < kBeams; ++i) {
     const double a = beamAngle(i);
     const double box = rayBox(a, 1.2, 1.6, -0.2, 0.2);
     const double wall = rayWall(a, 3.5);
     const double r = std::min(box, wall);
-    scene.ranges[i] = static_cast<float>(std::isfinite(r) && r <= kRangeMax ? r : std::numeric_limits<double>::infinity());
-    if (std::isfinite(box))
-      scene.box_beams.push_back(i);
+    scene.ranges[i] =
+        static_cast<float>(std::isfinite(r) && r <= kRangeMax ? r : std::numeric_limits<double>::infinity());
+    if (std::isfinite(box)) scene.box_beams.push_back(i);
   }
   const int first = scene.box_beams.front(), last = scene.box_beams.back();
-  for (int k = 1; k <= veil; ++k)
-  {
+  for (int k = 1; k <= veil; ++k) {
     const double mix = static_cast<double>(k) / (veil + 1);
-    for (int edge : { first - k, last + k })
-    {
+    for (int edge : {first - k, last + k}) {
       const int neighbour_on_box = edge < first ? first : last;
       scene.ranges[edge] = static_cast<float>(scene.ranges[neighbour_on_box] +
                                               mix * (scene.ranges[edge] - scene.ranges[neighbour_on_box]));
@@ -128,14 +110,12 @@ BoxScene boxScene(int veil)
 }
 }  // namespace
 
-TEST(ShadowFilter, RemovesTheVeilAndKeepsTheBoxOutline)
-{
-  for (int veil = 1; veil <= 3; ++veil)
-  {
+TEST(ShadowFilter, RemovesTheVeilAndKeepsTheBoxOutline) {
+  for (int veil = 1; veil <= 3; ++veil) {
     BoxScene scene = boxScene(veil);
     ASSERT_GT(scene.box_beams.size(), 10u);
     std::vector<float> ranges = scene.ranges;
-    ShadowFilter filter{ ShadowFilterParams{} };
+    ShadowFilter filter{ShadowFilterParams{}};
     filter.apply(ranges, kIncrement, kRangeMin, kRangeMax);
     for (int i : scene.veil_beams)
       EXPECT_TRUE(std::isnan(ranges[i])) << "veil beam " << i << " kept (veil " << veil << ")";
@@ -144,10 +124,8 @@ TEST(ShadowFilter, RemovesTheVeilAndKeepsTheBoxOutline)
     // Only points behind the box edges may go: every removed beam is farther than the box and within
     // `neighbors` beams of a shadow start, which is a veil beam or the wall beam next to the veil.
     const int first = scene.box_beams.front(), last = scene.box_beams.back();
-    for (int i = 0; i < kBeams; ++i)
-    {
-      if (!std::isnan(ranges[i]))
-        continue;
+    for (int i = 0; i < kBeams; ++i) {
+      if (!std::isnan(ranges[i])) continue;
       const int reach = 20 + veil + 1;
       EXPECT_TRUE((i >= first - reach && i < first) || (i > last && i <= last + reach)) << i;
       EXPECT_GT(scene.ranges[i], 1.2f);
@@ -155,48 +133,38 @@ TEST(ShadowFilter, RemovesTheVeilAndKeepsTheBoxOutline)
   }
 }
 
-TEST(ShadowFilter, LeavesAScanWithoutDepthEdgesAlone)
-{
+TEST(ShadowFilter, LeavesAScanWithoutDepthEdgesAlone) {
   std::vector<float> ranges(kBeams);
-  for (int i = 0; i < kBeams; ++i)
-    ranges[i] = static_cast<float>(std::min(rayWall(beamAngle(i), 2.0), 3.9));
+  for (int i = 0; i < kBeams; ++i) ranges[i] = static_cast<float>(std::min(rayWall(beamAngle(i), 2.0), 3.9));
   // The wall seen head-on and out to 60 deg: the line between neighbours is far from the beam.
   std::vector<float> in = ranges;
-  ShadowFilter filter{ ShadowFilterParams{} };
+  ShadowFilter filter{ShadowFilterParams{}};
   filter.apply(ranges, kIncrement, kRangeMin, kRangeMax);
-  for (int i = 0; i < kBeams; ++i)
-  {
+  for (int i = 0; i < kBeams; ++i) {
     const double incidence = std::fabs(beamAngle(i)) * 180.0 / kPi;
-    if (incidence < 60.0)
-      EXPECT_FLOAT_EQ(ranges[i], in[i]) << i;
+    if (incidence < 60.0) EXPECT_FLOAT_EQ(ranges[i], in[i]) << i;
   }
 }
 
-TEST(ShadowFilter, RemovesAGrazingWallAsLaserFiltersDoes)
-{
+TEST(ShadowFilter, RemovesAGrazingWallAsLaserFiltersDoes) {
   // A wall seen at more than 80 deg incidence looks like a veil: the rule removes its far part,
   // exactly as the reference does. This documents the limit of the method.
   std::vector<float> ranges(kBeams, std::numeric_limits<float>::infinity());
-  for (int i = 0; i < kBeams; ++i)
-  {
+  for (int i = 0; i < kBeams; ++i) {
     const double r = rayWall(beamAngle(i), 0.5);
-    if (r <= kRangeMax)
-      ranges[i] = static_cast<float>(r);
+    if (r <= kRangeMax) ranges[i] = static_cast<float>(r);
   }
   const std::set<int> expected = referenceRemoved(ranges, ShadowFilterParams{});
-  ShadowFilter filter{ ShadowFilterParams{} };
+  ShadowFilter filter{ShadowFilterParams{}};
   filter.apply(ranges, kIncrement, kRangeMin, kRangeMax);
   EXPECT_FALSE(expected.empty());
-  for (int i = 0; i < kBeams; ++i)
-    EXPECT_EQ(std::isnan(ranges[i]), expected.count(i) == 1) << i;
+  for (int i = 0; i < kBeams; ++i) EXPECT_EQ(std::isnan(ranges[i]), expected.count(i) == 1) << i;
 }
 
-TEST(ShadowFilter, MatchesTheBruteForceReferenceOnRandomScenes)
-{
+TEST(ShadowFilter, MatchesTheBruteForceReferenceOnRandomScenes) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  for (int trial = 0; trial < 60; ++trial)
-  {
+  for (int trial = 0; trial < 60; ++trial) {
     ShadowFilterParams p;
     p.window = 1 + trial % 3;
     p.neighbors = (trial * 7) % 25;
@@ -206,10 +174,8 @@ TEST(ShadowFilter, MatchesTheBruteForceReferenceOnRandomScenes)
     // Piecewise scenes: segments at random depths with noise, veils, NaN and inf gaps.
     std::vector<float> ranges(kBeams);
     double depth = 1.0;
-    for (int i = 0; i < kBeams; ++i)
-    {
-      if (uniform(rng) < 0.03)
-        depth = 0.2 + 3.7 * uniform(rng);
+    for (int i = 0; i < kBeams; ++i) {
+      if (uniform(rng) < 0.03) depth = 0.2 + 3.7 * uniform(rng);
       const double u = uniform(rng);
       if (u < 0.01)
         ranges[i] = std::numeric_limits<float>::quiet_NaN();
@@ -225,8 +191,7 @@ TEST(ShadowFilter, MatchesTheBruteForceReferenceOnRandomScenes)
     std::vector<float> out = ranges;
     const size_t count = filter.apply(out, kIncrement, kRangeMin, kRangeMax);
     ASSERT_EQ(count, expected.size()) << "trial " << trial;
-    for (int i = 0; i < kBeams; ++i)
-    {
+    for (int i = 0; i < kBeams; ++i) {
       if (expected.count(i))
         ASSERT_TRUE(std::isnan(out[i])) << "trial " << trial << " beam " << i;
       else if (std::isnan(ranges[i]))
@@ -237,8 +202,7 @@ TEST(ShadowFilter, MatchesTheBruteForceReferenceOnRandomScenes)
   }
 }
 
-TEST(ShadowFilter, PassesInvalidReturnsThroughUntouched)
-{
+TEST(ShadowFilter, PassesInvalidReturnsThroughUntouched) {
   BoxScene scene = boxScene(2);
   std::vector<float> ranges = scene.ranges;
   // Invalid beams in the middle of the box and in the veil.
@@ -247,40 +211,35 @@ TEST(ShadowFilter, PassesInvalidReturnsThroughUntouched)
   ranges[in_box + 1] = std::numeric_limits<float>::infinity();
   ranges[in_box + 2] = -std::numeric_limits<float>::infinity();
   ranges[in_box + 3] = 0.01f;  // below range_min
-  ShadowFilter filter{ ShadowFilterParams{} };
+  ShadowFilter filter{ShadowFilterParams{}};
   filter.apply(ranges, kIncrement, kRangeMin, kRangeMax);
   EXPECT_TRUE(std::isnan(ranges[in_box]));
   EXPECT_EQ(ranges[in_box + 1], std::numeric_limits<float>::infinity());
   EXPECT_EQ(ranges[in_box + 2], -std::numeric_limits<float>::infinity());
   EXPECT_EQ(ranges[in_box + 3], 0.01f);
   for (int i : scene.box_beams)
-    if (i < in_box || i > in_box + 3)
-      EXPECT_FLOAT_EQ(ranges[i], scene.ranges[i]) << i;
-  for (int i : scene.veil_beams)
-    EXPECT_TRUE(std::isnan(ranges[i])) << i;
+    if (i < in_box || i > in_box + 3) EXPECT_FLOAT_EQ(ranges[i], scene.ranges[i]) << i;
+  for (int i : scene.veil_beams) EXPECT_TRUE(std::isnan(ranges[i])) << i;
   std::vector<float> empty;
   EXPECT_EQ(filter.apply(empty, kIncrement, kRangeMin, kRangeMax), 0u);
 }
 
-TEST(ShadowFilter, RemovesAVeilPointIsolatedAmongNoReturnBeams)
-{
+TEST(ShadowFilter, RemovesAVeilPointIsolatedAmongNoReturnBeams) {
   // A wall end at 3.4 m, then nothing within range; one mixed pixel at 3.7 m two beams further,
   // the beam between them beyond range (as the simulator produces when a veil range exceeds 4 m).
   std::vector<float> ranges(kBeams, std::numeric_limits<float>::infinity());
-  for (int i = 300; i <= 340; ++i)
-    ranges[i] = static_cast<float>(3.4 / std::cos((340 - i) * kIncrement));
+  for (int i = 300; i <= 340; ++i) ranges[i] = static_cast<float>(3.4 / std::cos((340 - i) * kIncrement));
   ranges[340] = 3.4f;
   ranges[341] = 4.6f;  // beyond range_max
   ranges[342] = 3.7f;
-  ShadowFilter filter{ ShadowFilterParams{} };
+  ShadowFilter filter{ShadowFilterParams{}};
   filter.apply(ranges, kIncrement, kRangeMin, kRangeMax);
   EXPECT_TRUE(std::isnan(ranges[342]));
   EXPECT_EQ(ranges[341], 4.6f);
   EXPECT_FLOAT_EQ(ranges[340], 3.4f);
 }
 
-TEST(ShadowFilter, RemovesTheShadowStartPointOnlyWhenAsked)
-{
+TEST(ShadowFilter, RemovesTheShadowStartPointOnlyWhenAsked) {
   BoxScene scene = boxScene(2);
   ShadowFilterParams p;
   p.remove_shadow_start_point = true;
@@ -291,8 +250,7 @@ TEST(ShadowFilter, RemovesTheShadowStartPointOnlyWhenAsked)
   EXPECT_TRUE(std::isnan(ranges[scene.box_beams.back()]));
 }
 
-TEST(ClampParams, BringsParametersIntoRange)
-{
+TEST(ClampParams, BringsParametersIntoRange) {
   ShadowFilterParams p;
   p.min_angle = -5;
   p.max_angle = 200;

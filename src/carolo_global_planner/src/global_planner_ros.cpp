@@ -7,8 +7,8 @@
 #include <carolo_costmap/costmap_2d_ros.h>
 #include <carolo_costmap/costmap_snapshot.h>
 #include <nav_msgs/Path.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <tf2/utils.h>
+#include <pluginlib/class_list_macros.hpp>
 
 namespace carolo_global_planner {
 
@@ -55,8 +55,8 @@ void GlobalPlanner::initialize(std::string name, carolo_costmap::Costmap2DROS* c
   planner_ = std::make_unique<GridPlanner>(params);
   plan_pub_ = nh.advertise<nav_msgs::Path>("plan", 1, true);
   ROS_INFO("%s: %s, neutral_cost %.1f, cost_factor %.2f, lethal_cost %d, allow_unknown %d, default_tolerance %.2f",
-           nh.getNamespace().c_str(), params.use_dijkstra ? "Dijkstra" : "A*", params.neutral_cost,
-           params.cost_factor, params.lethal_cost, params.allow_unknown, params.default_tolerance);
+           nh.getNamespace().c_str(), params.use_dijkstra ? "Dijkstra" : "A*", params.neutral_cost, params.cost_factor,
+           params.lethal_cost, params.allow_unknown, params.default_tolerance);
 }
 
 bool GlobalPlanner::makePlan(const geometry_msgs::PoseStamped& start, const geometry_msgs::PoseStamped& goal,
@@ -87,8 +87,11 @@ bool GlobalPlanner::makePlan(const geometry_msgs::PoseStamped& start, const geom
   }
   // Plan on a snapshot so the costmap's update thread is held up only for the copy.
   carolo_costmap::snapshotCostmap(*costmap_ros_->getCostmap(), snapshot_);
-  const carolo_nav_core::CostGridView view{static_cast<int>(snapshot_.size_x), static_cast<int>(snapshot_.size_y),
-                                           snapshot_.resolution, snapshot_.origin_x, snapshot_.origin_y,
+  const carolo_nav_core::CostGridView view{static_cast<int>(snapshot_.size_x),
+                                           static_cast<int>(snapshot_.size_y),
+                                           snapshot_.resolution,
+                                           snapshot_.origin_x,
+                                           snapshot_.origin_y,
                                            snapshot_.cells.data()};
   const PlanResult result = planner_->plan(view, s, g);
   if (!result.ok()) {

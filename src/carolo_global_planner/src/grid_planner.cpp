@@ -16,15 +16,21 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSqrt2 = 1.41421356237309504880;
 
-double normalizeAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+double normalizeAngle(double a) {
+  return std::atan2(std::sin(a), std::cos(a));
+}
 }  // namespace
 
 std::string PlannerParams::validate() const {
   std::ostringstream err;
-  if (!(neutral_cost > 0.0)) err << "neutral_cost must be > 0 (got " << neutral_cost << ")";
-  else if (!(cost_factor >= 0.0)) err << "cost_factor must be >= 0 (got " << cost_factor << ")";
-  else if (lethal_cost < 1 || lethal_cost > 255) err << "lethal_cost must be in [1, 255] (got " << lethal_cost << ")";
-  else if (!(default_tolerance >= 0.0)) err << "default_tolerance must be >= 0 (got " << default_tolerance << ")";
+  if (!(neutral_cost > 0.0))
+    err << "neutral_cost must be > 0 (got " << neutral_cost << ")";
+  else if (!(cost_factor >= 0.0))
+    err << "cost_factor must be >= 0 (got " << cost_factor << ")";
+  else if (lethal_cost < 1 || lethal_cost > 255)
+    err << "lethal_cost must be in [1, 255] (got " << lethal_cost << ")";
+  else if (!(default_tolerance >= 0.0))
+    err << "default_tolerance must be >= 0 (got " << default_tolerance << ")";
   else if (orientation_mode < 0 || orientation_mode > 6)
     err << "orientation_mode must be in [0, 6] (got " << orientation_mode << ")";
   else if (orientation_window_size < 1)
@@ -34,11 +40,16 @@ std::string PlannerParams::validate() const {
 
 const char* toString(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kOk: return "ok";
-    case PlanStatus::kOkWithinTolerance: return "ok (closest reachable cell within default_tolerance)";
-    case PlanStatus::kStartOutsideMap: return "start outside the costmap";
-    case PlanStatus::kGoalOutsideTolerance: return "no reachable cell within default_tolerance of the goal";
-    case PlanStatus::kInvalidGrid: return "invalid cost grid";
+    case PlanStatus::kOk:
+      return "ok";
+    case PlanStatus::kOkWithinTolerance:
+      return "ok (closest reachable cell within default_tolerance)";
+    case PlanStatus::kStartOutsideMap:
+      return "start outside the costmap";
+    case PlanStatus::kGoalOutsideTolerance:
+      return "no reachable cell within default_tolerance of the goal";
+    case PlanStatus::kInvalidGrid:
+      return "invalid cost grid";
   }
   return "unknown";
 }
@@ -86,8 +97,8 @@ bool GridPlanner::search(const CostGridView& grid, int start_cell, int goal_cell
   auto heuristic = [&](int cell) {
     if (!use_heuristic) return 0.0;
     const int dx = std::abs(cell % grid.width - gx), dy = std::abs(cell / grid.width - gy);
-    const double d = params_.use_quadratic ? (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy))
-                                           : static_cast<double>(dx + dy);
+    const double d =
+        params_.use_quadratic ? (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy)) : static_cast<double>(dx + dy);
     return d * params_.neutral_cost;
   };
   using Entry = std::pair<double, int>;
@@ -249,15 +260,27 @@ void GridPlanner::orient(std::vector<Pose2D>& poses, const Pose2D& start, const 
   for (int i = 0; i < n; ++i) {
     const double s = n > 1 ? static_cast<double>(i) / (n - 1) : 1.0;
     switch (mode) {
-      case OrientationMode::kNone: poses[i].yaw = 0.0; break;
-      case OrientationMode::kForward: poses[i].yaw = along(i); break;
+      case OrientationMode::kNone:
+        poses[i].yaw = 0.0;
+        break;
+      case OrientationMode::kForward:
+        poses[i].yaw = along(i);
+        break;
       case OrientationMode::kInterpolate:
         poses[i].yaw = normalizeAngle(start.yaw + s * normalizeAngle(goal.yaw - start.yaw));
         break;
-      case OrientationMode::kForwardThenInterpolate: poses[i].yaw = along(i); break;
-      case OrientationMode::kBackward: poses[i].yaw = normalizeAngle(along(i) + M_PI); break;
-      case OrientationMode::kLeftward: poses[i].yaw = normalizeAngle(along(i) + M_PI_2); break;
-      case OrientationMode::kRightward: poses[i].yaw = normalizeAngle(along(i) - M_PI_2); break;
+      case OrientationMode::kForwardThenInterpolate:
+        poses[i].yaw = along(i);
+        break;
+      case OrientationMode::kBackward:
+        poses[i].yaw = normalizeAngle(along(i) + M_PI);
+        break;
+      case OrientationMode::kLeftward:
+        poses[i].yaw = normalizeAngle(along(i) + M_PI_2);
+        break;
+      case OrientationMode::kRightward:
+        poses[i].yaw = normalizeAngle(along(i) - M_PI_2);
+        break;
     }
   }
   if (mode == OrientationMode::kForwardThenInterpolate) {

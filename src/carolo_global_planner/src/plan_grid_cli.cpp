@@ -29,13 +29,20 @@ int main(int argc, char** argv) {
       }
       return std::atof(argv[++i]);
     };
-    if (a == "--dijkstra") params.use_dijkstra = true;
-    else if (a == "--four-connected") params.use_quadratic = false;
-    else if (a == "--neutral") params.neutral_cost = value();
-    else if (a == "--factor") params.cost_factor = value();
-    else if (a == "--lethal") params.lethal_cost = static_cast<int>(value());
-    else if (a == "--no-unknown") params.allow_unknown = false;
-    else if (a == "--tolerance") params.default_tolerance = value();
+    if (a == "--dijkstra")
+      params.use_dijkstra = true;
+    else if (a == "--four-connected")
+      params.use_quadratic = false;
+    else if (a == "--neutral")
+      params.neutral_cost = value();
+    else if (a == "--factor")
+      params.cost_factor = value();
+    else if (a == "--lethal")
+      params.lethal_cost = static_cast<int>(value());
+    else if (a == "--no-unknown")
+      params.allow_unknown = false;
+    else if (a == "--tolerance")
+      params.default_tolerance = value();
     else {
       std::cerr << "unknown option " << a << "\n";
       return 2;
@@ -63,7 +70,9 @@ int main(int argc, char** argv) {
   GridPlanner planner(params);
   const PlanResult result = planner.plan(grid, start, goal);
   std::cout << "status "
-            << (result.status == PlanStatus::kOk ? "ok" : result.status == PlanStatus::kOkWithinTolerance ? "tolerance" : "fail")
+            << (result.status == PlanStatus::kOk                  ? "ok"
+                : result.status == PlanStatus::kOkWithinTolerance ? "tolerance"
+                                                                  : "fail")
             << "\n";
   std::cout.precision(12);
   std::cout << "cost " << result.cost << "\nexpanded " << result.expanded << "\ncells";

@@ -24,8 +24,8 @@ from pathlib import Path
 
 import numpy as np
 import yaml
-from carolo_bringup.bench_util import process_cpu_seconds
-from carolo_bringup.session import free_port
+from carolo_testing.bench_util import process_cpu_seconds
+from carolo_testing.session import free_port
 from carolo_localization.ekf import VX, VY, VYAW, YAW, LocalizationFilter, Measurement
 from carolo_localization.params import load_config
 

@@ -16,7 +16,7 @@ import unittest
 import rospy
 import rostest
 import tf2_ros
-from carolo_bringup.waiting import wait_until
+from carolo_testing.waiting import wait_until
 from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Log

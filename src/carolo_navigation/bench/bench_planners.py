@@ -13,7 +13,7 @@ import platform
 import subprocess
 import sys
 
-from carolo_bringup.bench_util import cpu_model, find_bench_binary, workspace_root
+from carolo_testing.bench_util import cpu_model, find_bench_binary, workspace_root
 
 
 def main() -> int:

@@ -107,9 +107,10 @@ void MoveBase::loadRecoveryBehaviors(ros::NodeHandle& pnh) {
   for (const auto& [name, type] : entries) {
     auto behaviour = makeRecovery(type);
     if (!behaviour) {
-      ROS_ERROR("%s/recovery_behaviors: unknown type %s for %s (known: carolo_navigation/ClearCostmapRecovery, "
-                "carolo_navigation/ResetLayerRecovery); skipped",
-                pnh.getNamespace().c_str(), type.c_str(), name.c_str());
+      ROS_ERROR(
+          "%s/recovery_behaviors: unknown type %s for %s (known: carolo_navigation/ClearCostmapRecovery, "
+          "carolo_navigation/ResetLayerRecovery); skipped",
+          pnh.getNamespace().c_str(), type.c_str(), name.c_str());
       continue;
     }
     behaviour->initialize(name, &tf_, global_costmap_.get(), local_costmap_.get());
@@ -203,8 +204,10 @@ void MoveBase::plannerThread() {
     std::vector<geometry_msgs::PoseStamped> plan;
     geometry_msgs::PoseStamped start;
     bool ok = global_costmap_->getRobotPose(start);
-    if (!ok) ROS_WARN_THROTTLE(1.0, "move_base: no robot pose from the global costmap; cannot plan");
-    else ok = planner_->makePlan(start, goal, plan) && !plan.empty();
+    if (!ok)
+      ROS_WARN_THROTTLE(1.0, "move_base: no robot pose from the global costmap; cannot plan");
+    else
+      ok = planner_->makePlan(start, goal, plan) && !plan.empty();
     const double took = (ros::WallTime::now() - start_time).toSec();
     lock.lock();
     if (new_goal_) continue;  // planned for an outdated goal
@@ -252,11 +255,11 @@ bool MoveBase::executeCycle() {
   const bool local_current = local_costmap_->isCurrent();
   const bool global_current = global_costmap_->isCurrent();
   if (!local_current || !global_current) {
-    ROS_WARN_THROTTLE(1.0,
-                      "move_base: Sensor data is out of date, we're not going to allow commanding of the base for "
-                      "safety (%s not current); braking",
-                      !local_current ? (!global_current ? "local_costmap and global_costmap" : "local_costmap")
-                                     : "global_costmap");
+    ROS_WARN_THROTTLE(
+        1.0,
+        "move_base: Sensor data is out of date, we're not going to allow commanding of the base for "
+        "safety (%s not current); braking",
+        !local_current ? (!global_current ? "local_costmap and global_costmap" : "local_costmap") : "global_costmap");
     if (!sensor_outage_) ROS_WARN("move_base: sensor data out of date; braking to a stop, the goal stays active");
     sensor_outage_ = true;
     publishBrake();

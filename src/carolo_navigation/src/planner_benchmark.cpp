@@ -19,7 +19,9 @@ using carolo_nav_core::CostGridView;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+double ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return NAN;
@@ -46,16 +48,22 @@ std::vector<uint8_t> roadCostmap(int n, double res, double ox, double oy, const 
       uint8_t v = 0;
       // Borders at +-0.9 m (lethal markings) with a thin inflation.
       const double border = std::min(std::abs(lat - 0.9), std::abs(lat + 0.9));
-      if (border < 0.03) v = 254;
-      else if (border < 0.1) v = 253;
-      else if (std::abs(lat) > 0.9) v = 255;  // off the road: unseen
-      else if (lane_cost && lat > -0.2) v = static_cast<uint8_t>(20 + 130 * std::min(1.0, (lat + 0.2) / 1.1));
+      if (border < 0.03)
+        v = 254;
+      else if (border < 0.1)
+        v = 253;
+      else if (std::abs(lat) > 0.9)
+        v = 255;  // off the road: unseen
+      else if (lane_cost && lat > -0.2)
+        v = static_cast<uint8_t>(20 + 130 * std::min(1.0, (lat + 0.2) / 1.1));
       if (with_obstacle) {
         // A 0.3 x 0.3 m box on the right lane 2.5 m ahead along the road.
         const double phi = 2.5 / road.radius;
         const double bx = (road.radius + 0.45) * std::sin(phi), by = road.radius - (road.radius + 0.45) * std::cos(phi);
-        if (std::abs(x - bx) < 0.15 && std::abs(y - by) < 0.15) v = 254;
-        else if (std::abs(x - bx) < 0.25 && std::abs(y - by) < 0.25 && v < 253) v = 253;
+        if (std::abs(x - bx) < 0.15 && std::abs(y - by) < 0.15)
+          v = 254;
+        else if (std::abs(x - bx) < 0.25 && std::abs(y - by) < 0.25 && v < 253)
+          v = 253;
       }
       c[my * n + mx] = v;
     }
@@ -75,8 +83,8 @@ int main(int argc, char** argv) {
   const CostGridView global_grid{n, n, res, ox, oy, global_costs.data()};
   const double phi_goal = 4.0 / road.radius;
   const gp::Pose2D start{0.0, -0.45, 0.0};
-  const gp::Pose2D goal{(road.radius + 0.45) * std::sin(phi_goal), road.radius - (road.radius + 0.45) * std::cos(phi_goal),
-                        phi_goal};
+  const gp::Pose2D goal{(road.radius + 0.45) * std::sin(phi_goal),
+                        road.radius - (road.radius + 0.45) * std::cos(phi_goal), phi_goal};
   std::printf("{\n");
   std::vector<gp::Pose2D> reference_plan;
   // "lane": 4 m ahead on the right lane (the navigator's case); "diagonal": corner to corner of the
@@ -105,10 +113,11 @@ int main(int argc, char** argv) {
         return 1;
       }
       if (!dijkstra && !diagonal) reference_plan = r.poses;
-      std::printf("  \"global_%s_%s\": {\"median_ms\": %.4f, \"p95_ms\": %.4f, \"expanded\": %d, \"cost\": %.3f, "
-                  "\"path_cells\": %zu},\n",
-                  diagonal ? "diagonal" : "lane", dijkstra ? "dijkstra" : "astar", percentile(t, 0.5), percentile(t, 0.95),
-                  r.expanded, r.cost, r.cells.size());
+      std::printf(
+          "  \"global_%s_%s\": {\"median_ms\": %.4f, \"p95_ms\": %.4f, \"expanded\": %d, \"cost\": %.3f, "
+          "\"path_cells\": %zu},\n",
+          diagonal ? "diagonal" : "lane", dijkstra ? "dijkstra" : "astar", percentile(t, 0.5), percentile(t, 0.95),
+          r.expanded, r.cost, r.cells.size());
     }
   }
 
@@ -167,8 +176,8 @@ int main(int argc, char** argv) {
         failures += !r.ok;
         band_poses += planner.band().size();
         if (std::getenv("BENCH_DEBUG"))
-          std::fprintf(stderr, "obst %d run %d k %d pose %.2f %.2f %.2f cmd %.2f %.2f ok %d %s band %zu %.1fms\n", obstacle,
-                       run, k, pose.x, pose.y, pose.theta, r.cmd.v, r.cmd.omega, r.ok, r.message.c_str(),
+          std::fprintf(stderr, "obst %d run %d k %d pose %.2f %.2f %.2f cmd %.2f %.2f ok %d %s band %zu %.1fms\n",
+                       obstacle, run, k, pose.x, pose.y, pose.theta, r.cmd.v, r.cmd.omega, r.ok, r.message.c_str(),
                        planner.band().size(), cycle.back());
         vel = r.cmd;
         if (std::abs(vel.omega) > 1e-9) {
@@ -185,10 +194,11 @@ int main(int argc, char** argv) {
       progress += std::atan2(pose.x, road.radius - pose.y) * road.radius / runs;
     }
     all_cycles.insert(all_cycles.end(), cycle.begin(), cycle.end());
-    std::printf("  \"local_teb_%s\": {\"median_ms\": %.4f, \"p95_ms\": %.4f, \"max_ms\": %.4f, \"cycles\": %d, "
-                "\"failures\": %d, \"mean_band_poses\": %.1f, \"progress_m\": %.2f},\n",
-                obstacle ? "obstacle" : "lane", percentile(cycle, 0.5), percentile(cycle, 0.95), percentile(cycle, 1.0),
-                cycles, failures, static_cast<double>(band_poses) / std::max(1, cycles), progress);
+    std::printf(
+        "  \"local_teb_%s\": {\"median_ms\": %.4f, \"p95_ms\": %.4f, \"max_ms\": %.4f, \"cycles\": %d, "
+        "\"failures\": %d, \"mean_band_poses\": %.1f, \"progress_m\": %.2f},\n",
+        obstacle ? "obstacle" : "lane", percentile(cycle, 0.5), percentile(cycle, 0.95), percentile(cycle, 1.0), cycles,
+        failures, static_cast<double>(band_poses) / std::max(1, cycles), progress);
   }
   std::printf("  \"local_teb\": {\"median_ms\": %.4f, \"p95_ms\": %.4f, \"cycles\": %zu}\n}\n",
               percentile(all_cycles, 0.5), percentile(all_cycles, 0.95), all_cycles.size());

@@ -18,7 +18,7 @@ import numpy as np
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
-from carolo_sim.track import load_scenario
+from carolo_course.track import load_scenario
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import Odometry
 from sensor_msgs import point_cloud2

@@ -19,14 +19,14 @@ TEST(BrakeStep, ReachesStandstillInTheMinimalNumberOfStepsWithoutReversing) {
       const Twist2D next = brakeStep(t, acc, acc_w, dt);
       EXPECT_LE(std::abs(next.v - t.v), acc * dt + 1e-12);
       EXPECT_LE(std::abs(next.omega - t.omega), acc_w * dt + 1e-12);
-      EXPECT_GE(next.v * start.v, 0.0);          // no reversal
+      EXPECT_GE(next.v * start.v, 0.0);  // no reversal
       EXPECT_GE(next.omega * start.omega, 0.0);
       EXPECT_LE(std::abs(next.v), std::abs(t.v));  // never faster: a stale command is never repeated
       t = next;
       ASSERT_LT(++steps, 100);
     }
-    const int expected = static_cast<int>(std::ceil(std::max(std::abs(start.v) / (acc * dt),
-                                                             std::abs(start.omega) / (acc_w * dt)) - 1e-9));
+    const int expected = static_cast<int>(
+        std::ceil(std::max(std::abs(start.v) / (acc * dt), std::abs(start.omega) / (acc_w * dt)) - 1e-9));
     EXPECT_EQ(steps, expected);
   }
 }

@@ -38,10 +38,13 @@ class Sink {
   template <class M>
   void add(ros::NodeHandle& nh, const std::string& topic, const ros::TransportHints& hints) {
     counts_[topic] = 0;
-    subs_.push_back(nh.subscribe<M>(topic, 100, [this, topic](const typename M::ConstPtr& m) {
-      ++counts_[topic];
-      last_stamp_[topic] = m->header.stamp.toSec();
-    }, ros::VoidConstPtr(), hints));
+    subs_.push_back(nh.subscribe<M>(
+        topic, 100,
+        [this, topic](const typename M::ConstPtr& m) {
+          ++counts_[topic];
+          last_stamp_[topic] = m->header.stamp.toSec();
+        },
+        ros::VoidConstPtr(), hints));
   }
 
   template <class V>

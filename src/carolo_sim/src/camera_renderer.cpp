@@ -10,7 +10,7 @@
 namespace carolo_sim {
 namespace {
 
-constexpr int kFillShift = 4;  // cv fixed-point bits: polygons are drawn with 1/16-pixel precision
+constexpr int kFillShift = 4;       // cv fixed-point bits: polygons are drawn with 1/16-pixel precision
 constexpr double kNearClip = 0.02;  // m in front of the optical centre
 constexpr int kNoiseBankSize = 6;
 
@@ -59,15 +59,31 @@ std::vector<cv::Vec2d> clipHalfPlane(const std::vector<cv::Vec2d>& poly, double 
 
 }  // namespace
 
-double PinholeModel::fx() const { return (width / 2.0) / std::tan(hfov / 2.0); }
+double PinholeModel::fx() const {
+  return (width / 2.0) / std::tan(hfov / 2.0);
+}
 
-cv::Matx33d PinholeModel::K() const { return {fx(), 0.0, cx(), 0.0, fx(), cy(), 0.0, 0.0, 1.0}; }
+cv::Matx33d PinholeModel::K() const {
+  return {fx(), 0.0, cx(), 0.0, fx(), cy(), 0.0, 0.0, 1.0};
+}
 
 cv::Matx44d poseMatrix(double px, double py, double pz, double x, double y, double z, double w) {
-  return {1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w), px,
-          2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w), py,
-          2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y), pz,
-          0, 0, 0, 1};
+  return {1 - 2 * (y * y + z * z),
+          2 * (x * y - z * w),
+          2 * (x * z + y * w),
+          px,
+          2 * (x * y + z * w),
+          1 - 2 * (x * x + z * z),
+          2 * (y * z - x * w),
+          py,
+          2 * (x * z - y * w),
+          2 * (y * z + x * w),
+          1 - 2 * (x * x + y * y),
+          pz,
+          0,
+          0,
+          0,
+          1};
 }
 
 cv::Matx44d invertRigid(const cv::Matx44d& T) {
@@ -81,8 +97,7 @@ cv::Matx44d invertRigid(const cv::Matx44d& T) {
 
 CameraRenderer::CameraRenderer(const PinholeModel& camera, GroundTexture texture, std::vector<Box> boxes,
                                const RendererOptions& options)
-    : camera_(camera), texture_(std::move(texture)), boxes_(std::move(boxes)), options_(options),
-      rng_(options.seed) {
+    : camera_(camera), texture_(std::move(texture)), boxes_(std::move(boxes)), options_(options), rng_(options.seed) {
   if (camera_.width <= 0 || camera_.height <= 0) throw std::invalid_argument("camera: width and height must be > 0");
   if (!(camera_.hfov > 0.0 && camera_.hfov < M_PI)) throw std::invalid_argument("camera: hfov must be in (0, pi)");
   if (texture_.image.empty() || texture_.image.type() != CV_8UC1)
@@ -106,9 +121,8 @@ CameraRenderer::CameraRenderer(const PinholeModel& camera, GroundTexture texture
 }
 
 cv::Matx33d CameraRenderer::groundHomography(const cv::Matx44d& T_cam_world) const {
-  const cv::Matx33d Rt(T_cam_world(0, 0), T_cam_world(0, 1), T_cam_world(0, 3),
-                       T_cam_world(1, 0), T_cam_world(1, 1), T_cam_world(1, 3),
-                       T_cam_world(2, 0), T_cam_world(2, 1), T_cam_world(2, 3));
+  const cv::Matx33d Rt(T_cam_world(0, 0), T_cam_world(0, 1), T_cam_world(0, 3), T_cam_world(1, 0), T_cam_world(1, 1),
+                       T_cam_world(1, 3), T_cam_world(2, 0), T_cam_world(2, 1), T_cam_world(2, 3));
   const double r = texture_.resolution;
   const cv::Matx33d texel_to_world(r, 0, texture_.origin_x, 0, r, texture_.origin_y, 0, 0, 1);
   return camera_.K() * Rt * texel_to_world;
@@ -147,8 +161,8 @@ void CameraRenderer::maskSky(cv::Mat& gray, const cv::Matx44d& T_world_cam) cons
   cv::fillPoly(gray, std::vector<std::vector<cv::Point>>{pts}, cv::Scalar(kSkyGray), cv::LINE_8, kFillShift);
 }
 
-void CameraRenderer::fillWorldPolygon(cv::Mat& rgb, const cv::Matx44d& T_cam_world,
-                                      const std::vector<cv::Vec3d>& poly, const cv::Scalar& color) const {
+void CameraRenderer::fillWorldPolygon(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const std::vector<cv::Vec3d>& poly,
+                                      const cv::Scalar& color) const {
   std::vector<cv::Vec3d> pc;
   pc.reserve(poly.size());
   for (const auto& p : poly) pc.push_back(apply(T_cam_world, p));
@@ -203,7 +217,8 @@ void CameraRenderer::drawBox(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const
     }
   }
   // far faces first, so nearer ones paint over them
-  std::stable_sort(visible.begin(), visible.end(), [](const Visible& a, const Visible& b) { return a.distance > b.distance; });
+  std::stable_sort(visible.begin(), visible.end(),
+                   [](const Visible& a, const Visible& b) { return a.distance > b.distance; });
   for (const Visible& v : visible) {
     cv::Scalar color;
     for (int ch = 0; ch < 3; ++ch) {
@@ -218,8 +233,8 @@ void CameraRenderer::drawBody(cv::Mat& rgb, const cv::Matx44d& T_cam_world, cons
   std::vector<cv::Vec3d> world;
   for (int i = 0; i < kSides; ++i) {
     const double a = i * (2.0 * M_PI / kSides);  // as numpy's linspace(0, 2π, n, endpoint=False)
-    world.push_back(apply(T_world_base, {options_.body_radius * std::cos(a), options_.body_radius * std::sin(a),
-                                         options_.body_height}));
+    world.push_back(apply(
+        T_world_base, {options_.body_radius * std::cos(a), options_.body_radius * std::sin(a), options_.body_height}));
   }
   fillWorldPolygon(rgb, T_cam_world, world, cv::Scalar(45, 45, 50));
 }

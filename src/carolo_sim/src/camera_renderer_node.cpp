@@ -19,8 +19,8 @@
 #include <malloc.h>
 
 #include <chrono>
-#include <memory>
 #include <ctime>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -60,12 +60,15 @@ class Scene {
     return scene_[key];
   }
   double num(const std::string& key) { return number(field(key), name_ + "/" + key); }
-  std::vector<double> numbers(const std::string& key, std::size_t n) { return numbersOf(field(key), name_ + "/" + key, n); }
+  std::vector<double> numbers(const std::string& key, std::size_t n) {
+    return numbersOf(field(key), name_ + "/" + key, n);
+  }
   std::vector<std::vector<double>> rows(const std::string& key, std::size_t width) {
     XmlRpc::XmlRpcValue& list = field(key);
     if (list.getType() != XmlRpc::XmlRpcValue::TypeArray) throw SceneError(name_ + "/" + key + ": expected a list");
     std::vector<std::vector<double>> out;
-    for (int i = 0; i < list.size(); ++i) out.push_back(numbersOf(list[i], name_ + "/" + key + "[" + std::to_string(i) + "]", width));
+    for (int i = 0; i < list.size(); ++i)
+      out.push_back(numbersOf(list[i], name_ + "/" + key + "[" + std::to_string(i) + "]", width));
     return out;
   }
   const std::string& name() const { return name_; }
@@ -96,7 +99,8 @@ class CameraNode {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
     while (!nh.getParam(scene_param, raw)) {
       if (!ros::ok() || std::chrono::steady_clock::now() > deadline)
-        throw SceneError(scene_param + ": not set within " + std::to_string(timeout) + " s (is the simulator running?)");
+        throw SceneError(scene_param + ": not set within " + std::to_string(timeout) +
+                         " s (is the simulator running?)");
       ros::WallDuration(0.05).sleep();
     }
     Scene scene(raw, scene_param);
@@ -123,7 +127,8 @@ class CameraNode {
  private:
   static carolo_sim::CameraRenderer loadRenderer(Scene& scene) {
     XmlRpc::XmlRpcValue& path_value = scene.field("texture");
-    if (path_value.getType() != XmlRpc::XmlRpcValue::TypeString) throw SceneError(scene.name() + "/texture: expected a path");
+    if (path_value.getType() != XmlRpc::XmlRpcValue::TypeString)
+      throw SceneError(scene.name() + "/texture: expected a path");
     const std::string path = static_cast<std::string>(path_value);
     carolo_sim::GroundTexture texture;
     texture.image = cv::imread(path, cv::IMREAD_GRAYSCALE);

@@ -5,7 +5,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from carolo_sim.config import RobotConfig, load_robot_config
+from carolo_course.config import RobotConfig, load_robot_config
 
 WS = Path(__file__).resolve().parents[3]
 ROBOT_CONFIG = WS / "src" / "carolo_description" / "config" / "arlobot.yaml"

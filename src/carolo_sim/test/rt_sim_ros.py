@@ -11,7 +11,7 @@ from collections import defaultdict
 import rospy
 import rostest
 import tf2_ros
-from carolo_bringup.waiting import wait_until
+from carolo_testing.waiting import wait_until
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock, Log

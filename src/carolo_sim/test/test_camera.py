@@ -6,9 +6,9 @@ import math
 import numpy as np
 import pytest
 from carolo_sim.camera import MARKING_GRAY, ROAD_GRAY, CameraRenderer, PinholeCamera, RoadTexture
-from carolo_sim.config import RobotConfig
-from carolo_sim.geometry import planar, rpy_to_matrix
-from carolo_sim.track import Obstacle, Track, load_track
+from carolo_course.config import RobotConfig
+from carolo_course.geometry import planar, rpy_to_matrix
+from carolo_course.track import Obstacle, Track, load_track
 from carolo_sim.world import SimWorld
 
 OPTICAL = rpy_to_matrix(-math.pi / 2, 0, -math.pi / 2)
@@ -83,7 +83,7 @@ def test_marking_edges_within_one_pixel(cfg: RobotConfig, track: Track, texture:
 
 
 def test_urdf_camera_pose_matches_the_config(cfg: RobotConfig, urdf: str) -> None:
-    from carolo_sim.track import load_scenario
+    from carolo_course.track import load_scenario
     w = SimWorld(load_scenario("default"), cfg, urdf)
     try:
         for _ in range(50):
@@ -167,7 +167,7 @@ def test_sky_is_exactly_the_pixels_whose_ray_does_not_descend(cfg: RobotConfig, 
 def test_camera_scene_round_trip_draws_the_same_frame(cfg: RobotConfig, tmp_path) -> None:
     """The scene parameter (texture file + model) rebuilds the renderer the simulator's course implies."""
     from carolo_sim.camera_scene import camera_scene, renderer_from_scene
-    from carolo_sim.track import load_scenario
+    from carolo_course.track import load_scenario
     sc = load_scenario("obstacles_right")
     cfg.camera.noise_sigma = 0.0
     scene = camera_scene(sc, cfg, seed=0, cache_dir=tmp_path)
@@ -192,7 +192,7 @@ def test_camera_scene_round_trip_draws_the_same_frame(cfg: RobotConfig, tmp_path
 def test_bad_camera_scene_names_the_field(cfg: RobotConfig, tmp_path, field: str, value: object,
                                           message: str) -> None:
     from carolo_sim.camera_scene import camera_scene, renderer_from_scene
-    from carolo_sim.track import load_scenario
+    from carolo_course.track import load_scenario
     scene = camera_scene(load_scenario("default"), cfg, seed=0, cache_dir=tmp_path)
     scene[field] = value
     with pytest.raises(ValueError, match=message.replace("[", r"\[").replace("]", r"\]")):
@@ -204,7 +204,7 @@ def test_camera_scene_falls_back_to_the_temp_dir_when_ros_home_is_not_writable(
     import tempfile
 
     from carolo_sim.camera_scene import camera_scene
-    from carolo_sim.track import load_scenario
+    from carolo_course.track import load_scenario
     blocker = tmp_path / "not_a_dir"
     blocker.write_text("")
     monkeypatch.setenv("ROS_HOME", str(blocker))  # mkdir of ROS_HOME/carolo_sim fails

@@ -110,7 +110,8 @@ struct Comparison {
 
 // Pixels whose analytic class is the same at ±1 px in u and v are at least a pixel from every edge:
 // those must render as the analytic class.
-Comparison compare(const PinholeModel& cam, const cv::Matx44d& T_wc, const std::vector<Box>& boxes, const cv::Mat& img) {
+Comparison compare(const PinholeModel& cam, const cv::Matx44d& T_wc, const std::vector<Box>& boxes,
+                   const cv::Mat& img) {
   Comparison c;
   for (int v = 0; v < cam.height; v += 2) {
     for (int u = 0; u < cam.width; u += 2) {
@@ -128,7 +129,9 @@ Comparison compare(const PinholeModel& cam, const cv::Matx44d& T_wc, const std::
   return c;
 }
 
-PinholeModel arloCamera() { return PinholeModel{640, 480, 2.40855}; }
+PinholeModel arloCamera() {
+  return PinholeModel{640, 480, 2.40855};
+}
 
 }  // namespace
 

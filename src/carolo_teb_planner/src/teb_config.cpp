@@ -7,9 +7,12 @@ namespace carolo_teb_planner {
 
 double FootprintModel::boundingRadius() const {
   switch (type) {
-    case Type::kPoint: return 0.0;
-    case Type::kCircular: return radius;
-    case Type::kPolygon: break;
+    case Type::kPoint:
+      return 0.0;
+    case Type::kCircular:
+      return radius;
+    case Type::kPolygon:
+      break;
   }
   double r = 0.0;
   for (const auto& v : vertices) r = std::max(r, v.norm());
@@ -28,7 +31,8 @@ std::string TebConfig::validate() const {
   non_negative("dt_hysteresis", dt_hysteresis);
   if (e.tellp() == 0 && dt_hysteresis >= dt_ref) e << "dt_hysteresis must be < dt_ref (got " << dt_hysteresis << ")";
   if (e.tellp() == 0 && min_samples < 3) e << "min_samples must be >= 3 (got " << min_samples << ")";
-  if (e.tellp() == 0 && max_samples < min_samples) e << "max_samples must be >= min_samples (got " << max_samples << ")";
+  if (e.tellp() == 0 && max_samples < min_samples)
+    e << "max_samples must be >= min_samples (got " << max_samples << ")";
   positive("max_global_plan_lookahead_dist", max_global_plan_lookahead_dist);
   positive("max_vel_x", max_vel_x);
   non_negative("max_vel_x_backwards", max_vel_x_backwards);
@@ -43,8 +47,10 @@ std::string TebConfig::validate() const {
   non_negative("inflation_dist", inflation_dist);
   if (e.tellp() == 0 && (obstacle_cost_threshold < 1 || obstacle_cost_threshold > 254))
     e << "obstacle_cost_threshold must be in [1, 254] (got " << obstacle_cost_threshold << ")";
-  if (e.tellp() == 0 && no_inner_iterations < 1) e << "no_inner_iterations must be >= 1 (got " << no_inner_iterations << ")";
-  if (e.tellp() == 0 && no_outer_iterations < 1) e << "no_outer_iterations must be >= 1 (got " << no_outer_iterations << ")";
+  if (e.tellp() == 0 && no_inner_iterations < 1)
+    e << "no_inner_iterations must be >= 1 (got " << no_inner_iterations << ")";
+  if (e.tellp() == 0 && no_outer_iterations < 1)
+    e << "no_outer_iterations must be >= 1 (got " << no_outer_iterations << ")";
   non_negative("penalty_epsilon", penalty_epsilon);
   for (const auto& [name, w] : {std::pair<const char*, double>{"weight_max_vel_x", weight_max_vel_x},
                                 {"weight_max_vel_theta", weight_max_vel_theta},
@@ -59,7 +65,8 @@ std::string TebConfig::validate() const {
                                 {"weight_inflation", weight_inflation},
                                 {"weight_viapoint", weight_viapoint}})
     non_negative(name, w);
-  if (e.tellp() == 0 && weight_adapt_factor < 1.0) e << "weight_adapt_factor must be >= 1 (got " << weight_adapt_factor << ")";
+  if (e.tellp() == 0 && weight_adapt_factor < 1.0)
+    e << "weight_adapt_factor must be >= 1 (got " << weight_adapt_factor << ")";
   if (e.tellp() == 0 && footprint_model.type == FootprintModel::Type::kCircular && !(footprint_model.radius > 0))
     e << "footprint_model/radius must be > 0 for a circular footprint (got " << footprint_model.radius << ")";
   if (e.tellp() == 0 && footprint_model.type == FootprintModel::Type::kPolygon && footprint_model.vertices.size() < 3)

@@ -8,10 +8,10 @@
 #include <carolo_costmap/costmap_2d_ros.h>
 #include <carolo_costmap/costmap_snapshot.h>
 #include <nav_msgs/Path.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <tf2_ros/buffer.h>
+#include <pluginlib/class_list_macros.hpp>
 
 namespace carolo_teb_planner {
 
@@ -93,8 +93,7 @@ TebConfig readTebConfig(const ros::NodeHandle& nh) {
   nh.param("weight_acc_lim_theta", c.weight_acc_lim_theta, c.weight_acc_lim_theta);
   nh.param("weight_kinematics_nh", c.weight_kinematics_nh, c.weight_kinematics_nh);
   nh.param("weight_kinematics_forward_drive", c.weight_kinematics_forward_drive, c.weight_kinematics_forward_drive);
-  nh.param("weight_kinematics_turning_radius", c.weight_kinematics_turning_radius,
-           c.weight_kinematics_turning_radius);
+  nh.param("weight_kinematics_turning_radius", c.weight_kinematics_turning_radius, c.weight_kinematics_turning_radius);
   nh.param("weight_optimaltime", c.weight_optimaltime, c.weight_optimaltime);
   nh.param("weight_shortest_path", c.weight_shortest_path, c.weight_shortest_path);
   nh.param("weight_obstacle", c.weight_obstacle, c.weight_obstacle);
@@ -231,8 +230,11 @@ bool TebLocalPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel) 
     return true;
   }
   carolo_costmap::snapshotCostmap(*costmap_ros_->getCostmap(), snapshot_);
-  const carolo_nav_core::CostGridView view{static_cast<int>(snapshot_.size_x), static_cast<int>(snapshot_.size_y),
-                                           snapshot_.resolution, snapshot_.origin_x, snapshot_.origin_y,
+  const carolo_nav_core::CostGridView view{static_cast<int>(snapshot_.size_x),
+                                           static_cast<int>(snapshot_.size_y),
+                                           snapshot_.resolution,
+                                           snapshot_.origin_x,
+                                           snapshot_.origin_y,
                                            snapshot_.cells.data()};
   PlanRequest req;
   req.robot = pose;
@@ -277,9 +279,13 @@ void TebLocalPlannerROS::publishLocalPlan(const std::string& frame) {
   local_plan_pub_.publish(path);
 }
 
-bool TebLocalPlannerROS::isGoalReached() { return goal_reached_; }
+bool TebLocalPlannerROS::isGoalReached() {
+  return goal_reached_;
+}
 
-std::vector<geometry_msgs::PoseStamped> TebLocalPlannerROS::localPlan() const { return local_plan_; }
+std::vector<geometry_msgs::PoseStamped> TebLocalPlannerROS::localPlan() const {
+  return local_plan_;
+}
 
 void TebLocalPlannerROS::reset() {
   if (planner_) planner_->reset();

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include <ceres/ceres.h>
@@ -17,7 +17,9 @@ namespace {
 constexpr double kMinDt = 0.01;
 constexpr int kDenseSolverMaxPoses = 16;
 
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+double wrap(double a) {
+  return std::atan2(std::sin(a), std::cos(a));
+}
 
 template <typename T>
 T wrapT(const T& a) {
@@ -53,7 +55,8 @@ struct VelocityCost {
   bool operator()(const T* p1, const T* p2, const T* dt, T* r) const {
     const T v = segmentVelocity(p1, p2, dt[0]);
     const T omega = wrapT(p2[2] - p1[2]) / dt[0];
-    r[0] = T(std::sqrt(c.weight_max_vel_x)) * boundToInterval(v, -c.max_vel_x_backwards, c.max_vel_x, c.penalty_epsilon);
+    r[0] =
+        T(std::sqrt(c.weight_max_vel_x)) * boundToInterval(v, -c.max_vel_x_backwards, c.max_vel_x, c.penalty_epsilon);
     r[1] = T(std::sqrt(c.weight_max_vel_theta)) *
            boundToInterval(omega, -c.max_vel_theta, c.max_vel_theta, c.penalty_epsilon);
     return true;
@@ -67,7 +70,8 @@ struct AccelerationCost {
     const T v1 = segmentVelocity(p1, p2, dt1[0]), v2 = segmentVelocity(p2, p3, dt2[0]);
     const T w1 = wrapT(p2[2] - p1[2]) / dt1[0], w2 = wrapT(p3[2] - p2[2]) / dt2[0];
     const T span = T(0.5) * (dt1[0] + dt2[0]);
-    r[0] = T(std::sqrt(c.weight_acc_lim_x)) * boundToInterval((v2 - v1) / span, -c.acc_lim_x, c.acc_lim_x, c.penalty_epsilon);
+    r[0] = T(std::sqrt(c.weight_acc_lim_x)) *
+           boundToInterval((v2 - v1) / span, -c.acc_lim_x, c.acc_lim_x, c.penalty_epsilon);
     r[1] = T(std::sqrt(c.weight_acc_lim_theta)) *
            boundToInterval((w2 - w1) / span, -c.acc_lim_theta, c.acc_lim_theta, c.penalty_epsilon);
     return true;
@@ -216,11 +220,16 @@ BandProfile profileOf(const TimedElasticBand& band, const Velocity& start_vel, b
 
 const char* toString(BandIssue issue) {
   switch (issue) {
-    case BandIssue::kNone: return "feasible";
-    case BandIssue::kCollision: return "band collides (closer than feasibility_obstacle_fraction * min_obstacle_dist)";
-    case BandIssue::kLimits: return "band breaks velocity/acceleration/turning limits";
-    case BandIssue::kLoop: return "band loops (turns on the spot or crosses itself)";
-    case BandIssue::kTooShort: return "band too short";
+    case BandIssue::kNone:
+      return "feasible";
+    case BandIssue::kCollision:
+      return "band collides (closer than feasibility_obstacle_fraction * min_obstacle_dist)";
+    case BandIssue::kLimits:
+      return "band breaks velocity/acceleration/turning limits";
+    case BandIssue::kLoop:
+      return "band loops (turns on the spot or crosses itself)";
+    case BandIssue::kTooShort:
+      return "band too short";
   }
   return "unknown";
 }
@@ -412,9 +421,8 @@ std::vector<Eigen::Vector2d> TebPlanner::nearbyObstacles(const CostGridView& gri
   if (std::isfinite(best_right)) out.push_back(right);
   std::sort(forced.begin(), forced.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (size_t i = 0; i < forced.size() && out.size() < 6; ++i) {
-    const bool dup = std::any_of(out.begin(), out.end(), [&](const Eigen::Vector2d& p) {
-      return (p - forced[i].second).squaredNorm() < 1e-12;
-    });
+    const bool dup = std::any_of(
+        out.begin(), out.end(), [&](const Eigen::Vector2d& p) { return (p - forced[i].second).squaredNorm() < 1e-12; });
     if (!dup) out.push_back(forced[i].second);
   }
   return out;
@@ -465,8 +473,8 @@ void TebPlanner::optimize(const PlanRequest& request, const std::vector<Pose2D>&
                                  nullptr, p1, p2);
       if (i + 2 < n)
         problem.AddResidualBlock(
-            new ceres::AutoDiffCostFunction<AccelerationCost, 2, 3, 3, 3, 1, 1>(new AccelerationCost{c}), nullptr, p1, p2,
-            band_.poses[i + 2].data(), dt, &band_.dts[i + 1]);
+            new ceres::AutoDiffCostFunction<AccelerationCost, 2, 3, 3, 3, 1, 1>(new AccelerationCost{c}), nullptr, p1,
+            p2, band_.poses[i + 2].data(), dt, &band_.dts[i + 1]);
     }
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BoundaryAccelerationCost, 2, 3, 3, 1>(
                                  new BoundaryAccelerationCost{c, request.robot_vel, true}),
@@ -499,9 +507,9 @@ void TebPlanner::optimize(const PlanRequest& request, const std::vector<Pose2D>&
         }
         if (best_i == 0) break;
         from = best_i;  // via-points are ordered along the plan
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ViaPointCost, 2, 3>(
-                                     new ViaPointCost{std::sqrt(c.weight_viapoint), via}),
-                                 nullptr, band_.poses[best_i].data());
+        problem.AddResidualBlock(
+            new ceres::AutoDiffCostFunction<ViaPointCost, 2, 3>(new ViaPointCost{std::sqrt(c.weight_viapoint), via}),
+            nullptr, band_.poses[best_i].data());
       }
     }
     ceres::Solver::Options options;
@@ -592,8 +600,7 @@ BandIssue TebPlanner::check(const TimedElasticBand& band, const Velocity& start_
         const Pose2D p{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), wrap(a[2] + t * wrap(b[2] - a[2]))};
         const double d = clearance(*grid, p);
         // Already too close at the start: only moving closer still counts as a collision.
-        if ((d < limit && d < start_clearance - 1e-6) || d < 0.0)
-          return fail(BandIssue::kCollision, "clearance", i, d);
+        if ((d < limit && d < start_clearance - 1e-6) || d < 0.0) return fail(BandIssue::kCollision, "clearance", i, d);
       }
     }
   }
@@ -676,8 +683,8 @@ PlanResult TebPlanner::plan(const PlanRequest& request) {
       result.message = "no part of the global plan lies inside the local costmap";
       break;
     }
-    const bool reaches_end = std::hypot(local.back().x - request.plan.back().x,
-                                        local.back().y - request.plan.back().y) < 1e-9;
+    const bool reaches_end =
+        std::hypot(local.back().x - request.plan.back().x, local.back().y - request.plan.back().y) < 1e-9;
     const bool stop_at_goal = !config_.free_goal_vel && reaches_end && request.plan_ends_at_goal;
     if (config_.global_plan_overwrite_orientation && !(reaches_end && request.plan_ends_at_goal) && local.size() >= 2) {
       // The heading of the plan over its last ~0.3 m, not the planner's cell-to-cell heading.
@@ -691,8 +698,10 @@ PlanResult TebPlanner::plan(const PlanRequest& request) {
     }
     if (local.size() == 1 && std::hypot(local[0].x - robot.x, local[0].y - robot.y) < 1e-3) local.push_back(local[0]);
     const std::vector<Pose2D> via = viaPoints(local, config_.global_plan_viapoint_sep);
-    if (attempt == 1) updateBand(robot, local);
-    else initBand(robot, local);
+    if (attempt == 1)
+      updateBand(robot, local);
+    else
+      initBand(robot, local);
     optimize(request, via, stop_at_goal);
     issue = check(band_, request.robot_vel, stop_at_goal, request.grid, &detail);
     result.attempts = attempt;
@@ -715,7 +724,8 @@ PlanResult TebPlanner::plan(const PlanRequest& request) {
       result.cmd.omega = last_cmd_.omega + 0.5 * (result.cmd.omega - last_cmd_.omega);
     }
   }
-  if (result.attempts > 1) result.message = result.attempts == 2 ? "re-initialised from the global plan" : "shrunk horizon";
+  if (result.attempts > 1)
+    result.message = result.attempts == 2 ? "re-initialised from the global plan" : "shrunk horizon";
   last_cmd_ = result.cmd;
   return result;
 }

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -69,7 +69,7 @@ struct DriveRun {
 
 // Drives an ideal unicycle with the planner's commands.
 DriveRun closedLoop(TebPlanner& planner, const std::vector<Pose2D>& plan, const Grid& grid, Pose2D start, int cycles,
-               double period = 0.2) {
+                    double period = 0.2) {
   DriveRun run;
   Pose2D pose = start;
   Velocity vel;
@@ -84,8 +84,10 @@ DriveRun closedLoop(TebPlanner& planner, const std::vector<Pose2D>& plan, const 
     const auto t0 = std::chrono::steady_clock::now();
     const PlanResult res = planner.plan(req);
     run.cycle_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    if (!res.ok) { ++run.failures; if (getenv("TEB_DEBUG")) printf("cycle %d fail: %s\n", k, res.message.c_str()); }
-    else {
+    if (!res.ok) {
+      ++run.failures;
+      if (getenv("TEB_DEBUG")) printf("cycle %d fail: %s\n", k, res.message.c_str());
+    } else {
       run.profiles.push_back(profileOf(planner.band(), vel, false));
       run.bands.push_back(planner.band());
     }
@@ -207,7 +209,8 @@ TEST(TebPlanner, KeepsMinObstacleDistNextToThePlan) {
   for (size_t b = 0; b < run.bands.size(); ++b)
     for (size_t i = 0; i + 1 < run.bands[b].size(); ++i) {  // the last pose is the fixed local goal on the plan
       const auto& p = run.bands[b].poses[i];
-      EXPECT_GE(grid.nearest(p[0], p[1]), 0.85 * c.min_obstacle_dist) << "band " << b << " pose " << i << " at " << p[0] << ", " << p[1] << " of " << run.bands[b].size();
+      EXPECT_GE(grid.nearest(p[0], p[1]), 0.85 * c.min_obstacle_dist)
+          << "band " << b << " pose " << i << " at " << p[0] << ", " << p[1] << " of " << run.bands[b].size();
     }
 }
 

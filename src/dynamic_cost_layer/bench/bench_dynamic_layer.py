@@ -5,7 +5,7 @@ Goal <= 1.0 ms.
 """
 from __future__ import annotations
 
-from carolo_bringup.bench_util import run_cpp_bench
+from carolo_testing.bench_util import run_cpp_bench
 
 GOAL_MS = 1.0
 

@@ -7,7 +7,7 @@ Goal <= 2 ms per update (issue 4). The binary is built only together with carolo
 """
 from __future__ import annotations
 
-from carolo_bringup.bench_util import run_cpp_bench
+from carolo_testing.bench_util import run_cpp_bench
 
 GOAL_MS = 2.0
 ITERATIONS = 500

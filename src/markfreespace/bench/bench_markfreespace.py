@@ -7,7 +7,7 @@ import os
 import time
 
 import numpy as np
-from carolo_bringup.bench_util import cpu_model, workspace_root
+from carolo_testing.bench_util import cpu_model, workspace_root
 
 from markfreespace import core
 

@@ -9,11 +9,10 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 
-from carolo_bringup.bench_util import machine, write_result  # noqa: E402
-from posefinder.core import LineInput, Params, PoseFinder, RoadInput  # noqa: E402
-from posefinder.geometry import Pose2D  # noqa: E402
+from carolo_testing.bench_util import machine, write_result
+from posefinder.core import LineInput, Params, PoseFinder, RoadInput
+from posefinder.geometry import Pose2D
 
 W = 0.9
 REPEATS = 2000

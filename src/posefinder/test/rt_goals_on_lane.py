@@ -11,7 +11,7 @@ import numpy as np
 import rospy
 import rostest
 import tf2_ros
-from carolo_sim.track import load_scenario
+from carolo_course.track import load_scenario
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
 from std_msgs.msg import String

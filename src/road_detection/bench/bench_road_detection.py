@@ -15,11 +15,11 @@ import numpy as np
 import rosgraph
 import rospy
 import tf2_ros
-from carolo_bringup.bench_util import cpu_model, node_pid, process_cpu_seconds, workspace_root
-from carolo_bringup.session import LaunchSession
+from carolo_testing.bench_util import cpu_model, node_pid, process_cpu_seconds, workspace_root
+from carolo_testing.session import LaunchSession
 from geometry_msgs.msg import TransformStamped
 from road_detection.pipeline import RoadDetector
-from road_detection.synthetic import SyntheticCamera
+from carolo_sim.synthetic import SyntheticCamera
 from sensor_msgs.msg import CameraInfo, Image
 
 from carolo_msgs.msg import Road
@@ -30,7 +30,7 @@ WARMUP = 30
 
 
 def transform(parent: str, child: str, T: np.ndarray, stamp: rospy.Time) -> TransformStamped:
-    from carolo_sim.geometry import matrix_to_quat
+    from carolo_course.geometry import matrix_to_quat
     m = TransformStamped()
     m.header.stamp, m.header.frame_id, m.child_frame_id = stamp, parent, child
     m.transform.translation.x, m.transform.translation.y, m.transform.translation.z = T[:3, 3]

@@ -1,8 +1,6 @@
 <launch>
   <!-- Road detection on the camera: roadDetection/road plus each stage's output under ~ -->
   <arg name="config" default="$(find road_detection)/config/road_detection.yaml"/>
-  <arg name="evaluate" default="false"/>   <!-- ground-truth evaluation against the simulator's course -->
-  <arg name="evaluation_output" default=""/>
   <arg name="record_csv" default=""/>      <!-- road_record_evaluation CSV (empty: log only) -->
   <arg name="launch_prefix" default=""/>   <!-- of road_detection (profilers, gdb) -->
 
@@ -12,8 +10,5 @@
   </node>
   <node pkg="road_detection" type="road_record_evaluation" name="road_record_evaluation" output="screen">
     <param name="csv" value="$(arg record_csv)"/>
-  </node>
-  <node if="$(arg evaluate)" pkg="road_detection" type="road_evaluation" name="road_evaluation" output="screen">
-    <param name="output" value="$(arg evaluation_output)"/>
   </node>
 </launch>

@@ -1,15 +1,6 @@
-import sys
-from pathlib import Path
-
+"""Synthetic camera frames of the shipped courses (the simulator's Python renderer at known poses)."""
 import pytest
-
-SRC = Path(__file__).resolve().parents[1] / "src"
-SIM = Path(__file__).resolve().parents[2] / "carolo_sim" / "src"
-for p in (SRC, SIM):
-    if str(p) not in sys.path:
-        sys.path.insert(0, str(p))
-
-from road_detection.synthetic import SyntheticCamera  # noqa: E402
+from carolo_sim.synthetic import SyntheticCamera
 
 
 @pytest.fixture(scope="session")

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 from road_detection.edges import EdgeDetector, ImageFormatError, to_gray
-from road_detection.evaluation import MarkingTruth
+from carolo_course.road_truth import MarkingTruth
 from road_detection.ground_lookup import GroundLookup
 
 

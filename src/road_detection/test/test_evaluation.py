@@ -1,6 +1,6 @@
-"""The evaluation itself: a road built from the true markings scores zero error, swapped labels are caught."""
+"""The evaluation itself: a road built from the true markings scores zero error, swapped labels are caught; the recording evaluation and the odometry buffer."""
 import numpy as np
-from road_detection.evaluation import Accumulator, MarkingTruth, evaluate_frame
+from carolo_course.road_truth import Accumulator, MarkingTruth, evaluate_frame
 from road_detection.record_evaluation import RecordEvaluation
 from road_detection.road_output import Line, Road
 
@@ -58,25 +58,6 @@ def test_odometry_pose_is_the_newest_sample_before_the_stamp_extrapolated():
     assert np.allclose(buf.at(0.03), before)
     assert buf.at(-0.01) is None          # nothing before the stamp
     assert buf.at(0.30) is None           # newest sample too old
-
-
-def test_replay_comparison_sees_differences():
-    from road_detection.replay import compare_roads
-
-    from carolo_msgs.msg import Road as RoadMsg
-
-    def road(offset: float, found: bool = True) -> RoadMsg:
-        m = RoadMsg(found=found)
-        for name in ("lineLeft", "lineMiddle", "lineRight", "laneLeft", "laneRight"):
-            line = getattr(m, name)
-            line.valid, line.coefficients, line.x_min, line.x_max = found, [offset, 0.1], 0.3, 2.5
-        return m
-
-    live = {0.0: road(0.0), 0.1: road(0.0), 0.2: road(0.0, False)}
-    same = compare_roads(live, {0.0: road(0.0), 0.1: road(0.0), 0.2: road(0.0, False)})
-    assert same["identical"] == 3 and same["max_difference_m"] == 0.0
-    diff = compare_roads(live, {0.0: road(0.002), 0.1: road(0.0, False)})
-    assert diff["common"] == 2 and diff["found_equal"] == 1 and np.isclose(diff["max_difference_m"], 0.002)
 
 
 def test_road_message_round_trip():

@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 from road_detection.edges import ImageFormatError
-from road_detection.evaluation import MarkingTruth, evaluate_frame
+from carolo_course.road_truth import MarkingTruth, evaluate_frame
 from road_detection.pipeline import RoadDetector
 
 VIEW = (0.3, 2.6)
@@ -159,7 +159,7 @@ def test_same_frames_same_roads(cam_default):
 def test_lane_change_past_an_obstacle(odometry):
     """Overtaking a right-lane obstacle (the robot turns up to ~50° against the road), with and
     without odometry: never swapped, always found."""
-    from road_detection.offline import run_lap
+    from carolo_eval.road_offline import run_lap
     r = run_lap("obstacles_right", 18.0, 24.0, odometry=odometry)
     s = r.acc.summary()
     assert s.frames > 200 and s.detection_rate == 1.0 and s.swapped == 0

@@ -12,10 +12,8 @@
 
 #include <carolo_costmap/cost_values.h>
 
-namespace carolo_costmap
-{
-struct MapLocation
-{
+namespace carolo_costmap {
+struct MapLocation {
   unsigned int x;
   unsigned int y;
 };
@@ -25,13 +23,12 @@ struct MapLocation
  * lower-left corner at (origin_x, origin_y) in the global frame. The accessor names follow
  * costmap_2d::Costmap2D. Knows nothing of ROS beyond the geometry_msgs::Point struct.
  */
-class Costmap2D
-{
-public:
+class Costmap2D {
+ public:
   typedef std::recursive_mutex mutex_t;
 
-  Costmap2D(unsigned int cells_size_x, unsigned int cells_size_y, double resolution, double origin_x,
-            double origin_y, unsigned char default_value = 0);
+  Costmap2D(unsigned int cells_size_x, unsigned int cells_size_y, double resolution, double origin_x, double origin_y,
+            unsigned char default_value = 0);
   Costmap2D();
   Costmap2D(const Costmap2D& map);
   Costmap2D& operator=(const Costmap2D& map);
@@ -55,8 +52,7 @@ public:
   void worldToMapEnforceBounds(double wx, double wy, int& mx, int& my) const;
 
   inline unsigned int getIndex(unsigned int mx, unsigned int my) const { return my * size_x_ + mx; }
-  inline void indexToCells(unsigned int index, unsigned int& mx, unsigned int& my) const
-  {
+  inline void indexToCells(unsigned int index, unsigned int& mx, unsigned int& my) const {
     my = index / size_x_;
     mx = index - (my * size_x_);
   }
@@ -96,18 +92,16 @@ public:
 
   mutex_t* getMutex() { return access_; }
 
-protected:
+ protected:
   /** Copies the region (sm_lower_left, region_size) of source_map into dest_map at dm_lower_left. */
   template <typename data_type>
   void copyMapRegion(data_type* source_map, unsigned int sm_lower_left_x, unsigned int sm_lower_left_y,
                      unsigned int sm_size_x, data_type* dest_map, unsigned int dm_lower_left_x,
                      unsigned int dm_lower_left_y, unsigned int dm_size_x, unsigned int region_size_x,
-                     unsigned int region_size_y)
-  {
+                     unsigned int region_size_y) {
     data_type* sm_index = source_map + (sm_lower_left_y * sm_size_x + sm_lower_left_x);
     data_type* dm_index = dest_map + (dm_lower_left_y * dm_size_x + dm_lower_left_x);
-    for (unsigned int i = 0; i < region_size_y; ++i)
-    {
+    for (unsigned int i = 0; i < region_size_y; ++i) {
       std::copy(sm_index, sm_index + region_size_x, dm_index);
       sm_index += sm_size_x;
       dm_index += dm_size_x;
@@ -118,15 +112,14 @@ protected:
   virtual void resetMapsUnlocked();
   virtual void initMaps(unsigned int size_x, unsigned int size_y);
 
-public:
+ public:
   /**
    * Calls at(offset) for every cell of the Bresenham line from cell offset a = (x0, y0) to
    * b = (x1, y1), both inside the grid, stopping after max_length cells; b itself is not visited.
    */
   template <class ActionType>
   void raytraceLine(ActionType at, unsigned int x0, unsigned int y0, unsigned int x1, unsigned int y1,
-                    unsigned int max_length = UINT_MAX)
-  {
+                    unsigned int max_length = UINT_MAX) {
     const int dx = static_cast<int>(x1) - static_cast<int>(x0);
     const int dy = static_cast<int>(y1) - static_cast<int>(y0);
     const unsigned int abs_dx = std::abs(dx);
@@ -136,19 +129,16 @@ public:
     unsigned int offset = y0 * size_x_ + x0;
     const double dist = std::hypot(dx, dy);
     const double scale = (dist == 0.0) ? 1.0 : std::min(1.0, max_length / dist);
-    if (abs_dx >= abs_dy)
-    {
+    if (abs_dx >= abs_dy) {
       bresenham2D(at, abs_dx, abs_dy, static_cast<int>(abs_dx / 2), offset_dx, offset_dy, offset,
                   static_cast<unsigned int>(scale * abs_dx));
-    }
-    else
-    {
+    } else {
       bresenham2D(at, abs_dy, abs_dx, static_cast<int>(abs_dy / 2), offset_dy, offset_dx, offset,
                   static_cast<unsigned int>(scale * abs_dy));
     }
   }
 
-protected:
+ protected:
   unsigned int size_x_;
   unsigned int size_y_;
   double resolution_;
@@ -157,51 +147,42 @@ protected:
   unsigned char* costmap_;
   unsigned char default_value_;
 
-  class MarkCell
-  {
-  public:
+  class MarkCell {
+   public:
     MarkCell(unsigned char* costmap, unsigned char value) : costmap_(costmap), value_(value) {}
     inline void operator()(unsigned int offset) { costmap_[offset] = value_; }
 
-  private:
+   private:
     unsigned char* costmap_;
     unsigned char value_;
   };
 
-  class PolygonOutlineCells
-  {
-  public:
-    PolygonOutlineCells(const Costmap2D& costmap, const unsigned char* /*char_map*/,
-                        std::vector<MapLocation>& cells)
-      : costmap_(costmap), cells_(cells)
-    {
-    }
-    inline void operator()(unsigned int offset)
-    {
+  class PolygonOutlineCells {
+   public:
+    PolygonOutlineCells(const Costmap2D& costmap, const unsigned char* /*char_map*/, std::vector<MapLocation>& cells)
+        : costmap_(costmap), cells_(cells) {}
+    inline void operator()(unsigned int offset) {
       MapLocation loc;
       costmap_.indexToCells(offset, loc.x, loc.y);
       cells_.push_back(loc);
     }
 
-  private:
+   private:
     const Costmap2D& costmap_;
     std::vector<MapLocation>& cells_;
   };
 
-private:
+ private:
   /** Bresenham along the major axis a (step offset_a) with the minor axis b (step offset_b). */
   template <class ActionType>
   inline void bresenham2D(ActionType at, unsigned int abs_da, unsigned int abs_db, int error_b, int offset_a,
-                          int offset_b, unsigned int offset, unsigned int max_length)
-  {
+                          int offset_b, unsigned int offset, unsigned int max_length) {
     const unsigned int end = std::min(max_length, abs_da);
-    for (unsigned int i = 0; i < end; ++i)
-    {
+    for (unsigned int i = 0; i < end; ++i) {
       at(offset);
       offset += offset_a;
       error_b += abs_db;
-      if (static_cast<unsigned int>(error_b) >= abs_da)
-      {
+      if (static_cast<unsigned int>(error_b) >= abs_da) {
         offset += offset_b;
         error_b -= abs_da;
       }

@@ -10,8 +10,7 @@
 
 #include <carolo_costmap/costmap_2d.h>
 
-namespace carolo_costmap
-{
+namespace carolo_costmap {
 /** costmap_2d's cost → OccupancyGrid table: 0 → 0, 1..252 → 1..98, 253 → 99, 254 → 100, 255 → −1. */
 int8_t costToOccupancy(unsigned char cost);
 
@@ -25,9 +24,8 @@ void fillOccupancyData(const Costmap2D& costmap, unsigned int x0, unsigned int y
  * publication). A full grid goes out whenever size, resolution or origin changed (every move of a
  * rolling window), or always with always_send_full_costmap.
  */
-class Costmap2DPublisher
-{
-public:
+class Costmap2DPublisher {
+ public:
   Costmap2DPublisher(ros::NodeHandle* ros_node, Costmap2D* costmap, std::string global_frame, std::string topic_name,
                      bool always_send_full_costmap = false);
 
@@ -39,7 +37,7 @@ public:
 
   bool active() const { return active_; }
 
-private:
+ private:
   void prepareGrid();
 
   ros::NodeHandle* node_;

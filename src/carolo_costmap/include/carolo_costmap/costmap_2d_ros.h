@@ -4,10 +4,10 @@
 #include <geometry_msgs/Point.h>
 #include <geometry_msgs/Polygon.h>
 #include <geometry_msgs/PoseStamped.h>
-#include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/buffer.h>
+#include <pluginlib/class_loader.hpp>
 
 #include <atomic>
 #include <map>
@@ -22,8 +22,7 @@
 #include <carolo_costmap/layer.h>
 #include <carolo_costmap/layered_costmap.h>
 
-namespace carolo_costmap
-{
+namespace carolo_costmap {
 /**
  * costmap_2d's Costmap2DROS: reads the costmap parameters from ~/<name>, loads the layer
  * plugins listed in ~/<name>/plugins, runs its own update thread at update_frequency and
@@ -33,9 +32,8 @@ namespace carolo_costmap
  * Lock getCostmap()->getMutex() while reading the grid from another thread.
  * Callbacks of the layers' subscriptions run in the node's spinner (ros::spin or a spinner thread).
  */
-class Costmap2DROS
-{
-public:
+class Costmap2DROS {
+ public:
   /** Reads parameters (throws ParameterError / FootprintError / pluginlib::PluginlibException) and starts updating. */
   Costmap2DROS(const std::string& name, tf2_ros::Buffer& tf);
   ~Costmap2DROS();
@@ -82,7 +80,7 @@ public:
 
   double getUpdateFrequency() const { return update_frequency_; }
 
-private:
+ private:
   void loadPlugins(const ros::NodeHandle& private_nh);
   void mapUpdateLoop();
   void publishFootprint();
@@ -119,13 +117,12 @@ private:
   bool have_pose_;
 
   /** A sensor source with expected_update_rate > 0 of one layer (for the staleness warning). */
-  struct SensorRate
-  {
+  struct SensorRate {
     std::string topic;
     double expected_update_rate;
   };
   std::map<std::string, std::vector<SensorRate> > sensor_rates_;  // by layer name
-  std::map<std::string, ros::Time> stale_since_;                    // layers seen not current, since when
+  std::map<std::string, ros::Time> stale_since_;                  // layers seen not current, since when
   ros::Time last_stale_warning_;
 };
 }  // namespace carolo_costmap

@@ -5,16 +5,15 @@
 #include <carolo_costmap/layer.h>
 #include <carolo_costmap/layered_costmap.h>
 
-namespace carolo_costmap
-{
+namespace carolo_costmap {
 /**
  * A layer that keeps its own Costmap2D, the size, resolution and origin of the master grid
  * (matchSize), and combines it into the master grid with one of the update helpers.
  */
-class CostmapLayer : public Layer, public Costmap2D
-{
-public:
-  CostmapLayer() : has_extra_bounds_(false), extra_min_x_(1e6), extra_max_x_(-1e6), extra_min_y_(1e6), extra_max_y_(-1e6) {}
+class CostmapLayer : public Layer, public Costmap2D {
+ public:
+  CostmapLayer()
+      : has_extra_bounds_(false), extra_min_x_(1e6), extra_max_x_(-1e6), extra_min_y_(1e6), extra_max_y_(-1e6) {}
 
   bool isDiscretized() { return true; }
 
@@ -26,7 +25,7 @@ public:
   /** Adds a world-coordinate box to the bounds the next updateBounds reports (see useExtraBounds). */
   void addExtraBounds(double mx0, double my0, double mx1, double my1);
 
-protected:
+ protected:
   /** master = this layer's cost for every cell in the window, unknown included. */
   void updateWithTrueOverwrite(Costmap2D& master_grid, int min_i, int min_j, int max_i, int max_j);
   /** master = this layer's cost for every cell in the window that is not NO_INFORMATION here. */
@@ -44,7 +43,7 @@ protected:
 
   bool has_extra_bounds_;
 
-private:
+ private:
   double extra_min_x_, extra_max_x_, extra_min_y_, extra_max_y_;
 };
 }  // namespace carolo_costmap

@@ -5,11 +5,9 @@
 
 #include <carolo_costmap/costmap_2d.h>
 
-namespace carolo_costmap
-{
+namespace carolo_costmap {
 /** A copy of a Costmap2D's geometry and cells, for planning without holding the costmap's lock. */
-struct CostmapSnapshot
-{
+struct CostmapSnapshot {
   unsigned int size_x = 0;  // cells along x
   unsigned int size_y = 0;  // cells along y
   double resolution = 0.0;  // metres per cell

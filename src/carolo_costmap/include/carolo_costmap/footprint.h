@@ -9,12 +9,10 @@
 #include <string>
 #include <vector>
 
-namespace carolo_costmap
-{
+namespace carolo_costmap {
 /** A footprint specification that cannot be used; the message names the parameter and the defect. */
-class FootprintError : public std::runtime_error
-{
-public:
+class FootprintError : public std::runtime_error {
+ public:
   using std::runtime_error::runtime_error;
 };
 

@@ -10,8 +10,7 @@
 
 #include <carolo_costmap/footprint.h>
 
-namespace carolo_costmap
-{
+namespace carolo_costmap {
 /**
  * A footprint from a parameter value: a list of [x, y] pairs (ints or doubles) or a string in the
  * same notation. Throws FootprintError naming full_param_name, the offending point and the defect.

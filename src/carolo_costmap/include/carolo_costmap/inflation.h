@@ -5,8 +5,7 @@
 
 #include <carolo_costmap/costmap_2d.h>
 
-namespace carolo_costmap
-{
+namespace carolo_costmap {
 /**
  * Inflation of lethal cells, ROS-free. Every cell within cellDistance(inflation_radius) cells of a
  * LETHAL_OBSTACLE cell gets costmap_2d's cost of its exact Euclidean distance d to the nearest one:
@@ -15,9 +14,8 @@ namespace carolo_costmap
  * Distances come from an exact Euclidean distance transform of the window (Felzenszwalb and
  * Huttenlocher), so the cost depends only on the geometry, not on a propagation order.
  */
-class Inflater
-{
-public:
+class Inflater {
+ public:
   Inflater();
 
   void configure(double resolution, double inflation_radius, double inscribed_radius, double cost_scaling_factor,
@@ -40,7 +38,7 @@ public:
    */
   void inflate(Costmap2D& master, int min_i, int min_j, int max_i, int max_j);
 
-private:
+ private:
   double resolution_;
   double inflation_radius_;
   double inscribed_radius_;

@@ -7,16 +7,14 @@
 #include <carolo_costmap/layer.h>
 #include <carolo_costmap/layered_costmap.h>
 
-namespace carolo_costmap
-{
+namespace carolo_costmap {
 /**
  * costmap_2d's InflationLayer: parameters enabled, inflation_radius, cost_scaling_factor,
  * inflate_unknown under ~/<name>; the inscribed radius comes from the costmap's footprint.
  * The cost computation lives in the ROS-free Inflater.
  */
-class InflationLayer : public Layer
-{
-public:
+class InflationLayer : public Layer {
+ public:
   InflationLayer() = default;
 
   void onInitialize() override;
@@ -32,7 +30,7 @@ public:
 
   unsigned char computeCost(double distance_cells) const { return inflater_.computeCost(distance_cells); }
 
-private:
+ private:
   void configureInflater();
 
   Inflater inflater_;

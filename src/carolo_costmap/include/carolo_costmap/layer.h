@@ -9,8 +9,7 @@
 
 #include <carolo_costmap/costmap_2d.h>
 
-namespace carolo_costmap
-{
+namespace carolo_costmap {
 class LayeredCostmap;
 
 /**
@@ -21,9 +20,8 @@ class LayeredCostmap;
  * within the resulting cell window (updateCosts). A layer reads its parameters from the private
  * namespace "~/<name>" where <name> is what initialize() received (e.g. "local_costmap/obstacle_layer").
  */
-class Layer
-{
-public:
+class Layer {
+ public:
   Layer();
   virtual ~Layer() {}
 
@@ -31,14 +29,12 @@ public:
 
   /** Grows [min_x, max_x] × [min_y, max_y] (global frame, metres) by the area this layer will change. */
   virtual void updateBounds(double robot_x, double robot_y, double robot_yaw, double* min_x, double* min_y,
-                            double* max_x, double* max_y)
-  {
+                            double* max_x, double* max_y) {
     (void)robot_x, (void)robot_y, (void)robot_yaw, (void)min_x, (void)min_y, (void)max_x, (void)max_y;
   }
 
   /** Writes this layer's costs into master_grid within cells [min_i, max_i) × [min_j, max_j). */
-  virtual void updateCosts(Costmap2D& master_grid, int min_i, int min_j, int max_i, int max_j)
-  {
+  virtual void updateCosts(Costmap2D& master_grid, int min_i, int min_j, int max_i, int max_j) {
     (void)master_grid, (void)min_i, (void)min_j, (void)max_i, (void)max_j;
   }
 
@@ -64,7 +60,7 @@ public:
   /** Called after the LayeredCostmap's footprint changed. */
   virtual void onFootprintChanged() {}
 
-protected:
+ protected:
   /** Called at the end of initialize(); layers read parameters and subscribe here. */
   virtual void onInitialize() {}
 
@@ -74,7 +70,7 @@ protected:
   std::string name_;
   tf2_ros::Buffer* tf_;
 
-private:
+ private:
   std::vector<geometry_msgs::Point> footprint_spec_;
 };
 }  // namespace carolo_costmap

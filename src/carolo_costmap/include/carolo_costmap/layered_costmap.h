@@ -1,8 +1,8 @@
 #ifndef CAROLO_COSTMAP_LAYERED_COSTMAP_H_
 #define CAROLO_COSTMAP_LAYERED_COSTMAP_H_
 
-#include <boost/shared_ptr.hpp>
 #include <geometry_msgs/Point.h>
+#include <boost/shared_ptr.hpp>
 
 #include <string>
 #include <vector>
@@ -11,16 +11,14 @@
 #include <carolo_costmap/costmap_2d.h>
 #include <carolo_costmap/layer.h>
 
-namespace carolo_costmap
-{
+namespace carolo_costmap {
 /**
  * The master grid and the ordered list of layer plugins that produce it, as costmap_2d's
  * LayeredCostmap. In rolling-window mode updateMap() recentres the window on the robot (snapped
  * to whole cells, so world-anchored cells keep their contents) before asking the layers.
  */
-class LayeredCostmap
-{
-public:
+class LayeredCostmap {
+ public:
   LayeredCostmap(std::string global_frame, bool rolling_window, bool track_unknown);
   ~LayeredCostmap();
 
@@ -33,8 +31,7 @@ public:
                  bool size_locked = false);
 
   /** World-coordinate bounds changed by the last updateMap(). */
-  void getUpdatedBounds(double& minx, double& miny, double& maxx, double& maxy) const
-  {
+  void getUpdatedBounds(double& minx, double& miny, double& maxx, double& maxy) const {
     minx = minx_;
     miny = miny_;
     maxx = maxx_;
@@ -55,8 +52,7 @@ public:
   bool isSizeLocked() const { return size_locked_; }
 
   /** Cell window [x0, xn) × [y0, yn) written by the last updateMap(). */
-  void getBounds(unsigned int* x0, unsigned int* xn, unsigned int* y0, unsigned int* yn) const
-  {
+  void getBounds(unsigned int* x0, unsigned int* xn, unsigned int* y0, unsigned int* yn) const {
     *x0 = bx0_;
     *xn = bxn_;
     *y0 = by0_;
@@ -74,7 +70,7 @@ public:
   /** Distance from the robot centre to the nearest footprint edge. */
   double getInscribedRadius() const { return inscribed_radius_; }
 
-private:
+ private:
   Costmap2D costmap_;
   std::string global_frame_;
   bool rolling_window_;

@@ -3,10 +3,8 @@
 
 #include <vector>
 
-namespace carolo_costmap
-{
-struct ObservationPoint
-{
+namespace carolo_costmap {
+struct ObservationPoint {
   double x;
   double y;
   double z;
@@ -17,9 +15,8 @@ struct ObservationPoint
  * something (marked and cleared up to) and the ends of rays without a hit (cleared up to only,
  * from inf ranges when inf_is_valid).
  */
-struct Observation
-{
-  ObservationPoint origin{ 0.0, 0.0, 0.0 };
+struct Observation {
+  ObservationPoint origin{0.0, 0.0, 0.0};
   std::vector<ObservationPoint> cloud;
   std::vector<ObservationPoint> free_ends;
   double obstacle_range = 2.5;

@@ -14,18 +14,15 @@
 
 #include <carolo_costmap/observation.h>
 
-namespace carolo_costmap
-{
+namespace carolo_costmap {
 /** A sensor message that could not be used at all (missing transform, missing fields); it was dropped. */
-class ObservationError : public std::runtime_error
-{
-public:
+class ObservationError : public std::runtime_error {
+ public:
   using std::runtime_error::runtime_error;
 };
 
 /** Points of one LaserScan in the scan's own frame. */
-struct ScanProjection
-{
+struct ScanProjection {
   std::vector<ObservationPoint> hits;       // valid ranges within [range_min, range_max]
   std::vector<ObservationPoint> free_ends;  // inf ranges at range_max (only when inf_is_valid)
   unsigned int nan_count = 0;               // NaN ranges (dropped)
@@ -51,9 +48,8 @@ std::vector<ObservationPoint> readCloudPoints(const sensor_msgs::PointCloud2& cl
  * min_obstacle_height <= z <= max_obstacle_height in the global frame. Thread-safe through
  * lock()/unlock() (callbacks fill it while the update thread reads it).
  */
-class ObservationBuffer
-{
-public:
+class ObservationBuffer {
+ public:
   /** tf_tolerance is kept for costmap_2d's signature: the layer's tf2 message filter already waits for transforms. */
   ObservationBuffer(const std::string& topic_name, double observation_keep_time, double expected_update_rate,
                     double min_obstacle_height, double max_obstacle_height, double obstacle_range,
@@ -80,7 +76,7 @@ public:
 
   const std::string& topicName() const { return topic_name_; }
 
-private:
+ private:
   void purgeStaleObservations();
 
   tf2_ros::Buffer& tf2_buffer_;

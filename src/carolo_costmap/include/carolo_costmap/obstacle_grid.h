@@ -4,11 +4,9 @@
 #include <carolo_costmap/costmap_2d.h>
 #include <carolo_costmap/observation.h>
 
-namespace carolo_costmap
-{
+namespace carolo_costmap {
 /** Bounds in world coordinates (min/max x/y) that an operation grew. */
-struct WorldBounds
-{
+struct WorldBounds {
   double* min_x;
   double* min_y;
   double* max_x;

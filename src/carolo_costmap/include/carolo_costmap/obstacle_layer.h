@@ -17,8 +17,7 @@
 #include <carolo_costmap/observation.h>
 #include <carolo_costmap/observation_buffer.h>
 
-namespace carolo_costmap
-{
+namespace carolo_costmap {
 /**
  * costmap_2d's ObstacleLayer: sensor sources (LaserScan / PointCloud2 / PointCloud) listed in
  * ~/<name>/observation_sources, each with its own parameters, marking lethal cells at hits within
@@ -26,9 +25,8 @@ namespace carolo_costmap
  * tf2 message filter until their transform into the global frame exists; those that never get one
  * are dropped with a throttled warning.
  */
-class ObstacleLayer : public CostmapLayer
-{
-public:
+class ObstacleLayer : public CostmapLayer {
+ public:
   ObstacleLayer() = default;
   ~ObstacleLayer() override;
 
@@ -45,13 +43,13 @@ public:
   void addStaticObservation(const Observation& obs, bool marking, bool clearing);
   void clearStaticObservations(bool marking, bool clearing);
 
-protected:
+ protected:
   /** The observations to mark and to clear with; false if a source is not current. */
   bool getMarkingObservations(std::vector<Observation>& marking_observations) const;
   bool getClearingObservations(std::vector<Observation>& clearing_observations) const;
 
-  void updateFootprint(double robot_x, double robot_y, double robot_yaw, double* min_x, double* min_y,
-                       double* max_x, double* max_y);
+  void updateFootprint(double robot_x, double robot_y, double robot_yaw, double* min_x, double* min_y, double* max_x,
+                       double* max_y);
 
   void laserScanCallback(const sensor_msgs::LaserScanConstPtr& message,
                          const std::shared_ptr<ObservationBuffer>& buffer);
@@ -79,7 +77,7 @@ protected:
   std::vector<Observation> static_marking_observations_;
   std::vector<Observation> static_clearing_observations_;
 
-private:
+ private:
   void warnDropped(const std::string& topic, const std::string& what) const;
 };
 }  // namespace carolo_costmap

@@ -34,7 +34,7 @@ import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
-from carolo_sim.track import Obstacle, Scenario
+from carolo_course.track import Obstacle, Scenario
 
 RATE_MISS_TEXT = "missed its desired rate"
 

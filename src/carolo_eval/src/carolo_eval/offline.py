@@ -6,7 +6,7 @@ import math
 from pathlib import Path
 
 import rosbag
-from carolo_sim.track import load_scenario
+from carolo_course.track import load_scenario
 
 from carolo_eval.feed import METRIC_TOPICS, RUN_INFO, TRUTH, WINDOW, feed
 from carolo_eval.metrics import EvalParams, ScenarioEvaluator, Window

@@ -6,14 +6,12 @@
 #include <string>
 #include <vector>
 
-namespace carolo_filters
-{
-struct ShadowFilterParams
-{
-  double min_angle = 10.0;   // [deg], 0..90: a neighbour seen at less than this angle is a shadow
-  double max_angle = 170.0;  // [deg], 90..180: ... or at more than this angle
-  int neighbors = 20;        // beams on each side of a shadow point that are removed if farther
-  int window = 1;            // beams on each side compared with each point
+namespace carolo_filters {
+struct ShadowFilterParams {
+  double min_angle = 10.0;                 // [deg], 0..90: a neighbour seen at less than this angle is a shadow
+  double max_angle = 170.0;                // [deg], 90..180: ... or at more than this angle
+  int neighbors = 20;                      // beams on each side of a shadow point that are removed if farther
+  int window = 1;                          // beams on each side compared with each point
   bool remove_shadow_start_point = false;  // also remove the point the shadow starts at
 };
 
@@ -31,9 +29,8 @@ std::vector<std::string> clampParams(ShadowFilterParams& params);
  * arithmetic turns inf into NaN comparisons and so keeps veil points isolated among no-return
  * beams), NaN and too-short beams are skipped.
  */
-class ShadowFilter
-{
-public:
+class ShadowFilter {
+ public:
   explicit ShadowFilter(const ShadowFilterParams& params);
 
   const ShadowFilterParams& params() const { return params_; }
@@ -44,7 +41,7 @@ public:
   // The mask of the last apply(): true where a beam was removed.
   const std::vector<unsigned char>& removed() const { return removed_; }
 
-private:
+ private:
   void prepare(double angle_increment);
 
   ShadowFilterParams params_;

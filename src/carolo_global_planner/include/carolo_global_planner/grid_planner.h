@@ -49,20 +49,20 @@ struct Pose2D {
 };
 
 enum class PlanStatus {
-  kOk,                   // planned to the requested goal cell
-  kOkWithinTolerance,    // goal blocked or unreachable; planned to the closest reachable cell within tolerance
+  kOk,                 // planned to the requested goal cell
+  kOkWithinTolerance,  // goal blocked or unreachable; planned to the closest reachable cell within tolerance
   kStartOutsideMap,
-  kGoalOutsideTolerance, // no reachable cell within default_tolerance of the goal
+  kGoalOutsideTolerance,  // no reachable cell within default_tolerance of the goal
   kInvalidGrid,
 };
 const char* toString(PlanStatus status);
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kInvalidGrid;
-  std::vector<int> cells;        // cell indices from start to goal
-  std::vector<Pose2D> poses;     // world poses (cell centres; the first is the start, the last the goal)
-  double cost = 0.0;             // sum of edge weights along cells
-  int expanded = 0;              // nodes taken from the queue
+  std::vector<int> cells;     // cell indices from start to goal
+  std::vector<Pose2D> poses;  // world poses (cell centres; the first is the start, the last the goal)
+  double cost = 0.0;          // sum of edge weights along cells
+  int expanded = 0;           // nodes taken from the queue
   bool ok() const { return status == PlanStatus::kOk || status == PlanStatus::kOkWithinTolerance; }
 };
 

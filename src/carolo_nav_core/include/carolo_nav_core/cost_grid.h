@@ -13,10 +13,10 @@ constexpr uint8_t kLethalObstacle = 254;
 constexpr uint8_t kNoInformation = 255;
 
 struct CostGridView {
-  int width = 0;           // cells along x
-  int height = 0;          // cells along y
-  double resolution = 0;   // metres per cell
-  double origin_x = 0;     // world coordinate of the lower-left corner of cell (0, 0)
+  int width = 0;          // cells along x
+  int height = 0;         // cells along y
+  double resolution = 0;  // metres per cell
+  double origin_x = 0;    // world coordinate of the lower-left corner of cell (0, 0)
   double origin_y = 0;
   const uint8_t* costs = nullptr;  // row-major, index = y * width + x
 

@@ -14,9 +14,9 @@
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <move_base_msgs/MoveBaseAction.h>
-#include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
+#include <pluginlib/class_loader.hpp>
 
 #include "carolo_nav_core/base_global_planner.h"
 #include "carolo_nav_core/base_local_planner.h"

@@ -11,7 +11,9 @@ struct Twist2D {
   double omega = 0.0;
 };
 
-inline bool isFinite(const Twist2D& t) { return std::isfinite(t.v) && std::isfinite(t.omega); }
+inline bool isFinite(const Twist2D& t) {
+  return std::isfinite(t.v) && std::isfinite(t.omega);
+}
 
 // One control step of braking from `last` towards standstill, changing each component by at most
 // acc * dt; never overshoots zero (no reversal).
@@ -36,7 +38,9 @@ inline Twist2D limitAcceleration(const Twist2D& last, const Twist2D& wanted, dou
   return out;
 }
 
-inline bool isStopped(const Twist2D& t, double eps = 1e-3) { return std::abs(t.v) < eps && std::abs(t.omega) < eps; }
+inline bool isStopped(const Twist2D& t, double eps = 1e-3) {
+  return std::abs(t.v) < eps && std::abs(t.omega) < eps;
+}
 
 // True when a loop iteration took longer than its period (plus a small slack for timer jitter).
 inline bool missedRate(double cycle_seconds, double frequency, double slack = 0.05) {

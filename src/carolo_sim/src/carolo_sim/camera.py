@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
-from carolo_sim.track import Obstacle, Track
+from carolo_course.track import Obstacle, Track
 
 ROAD_GRAY = 20
 MARKING_GRAY = 235

@@ -16,9 +16,9 @@ from typing import Any
 import cv2
 import numpy as np
 from carolo_sim.camera import CameraRenderer, PinholeCamera, RoadTexture
-from carolo_sim.config import RobotConfig
-from carolo_sim.faults import Fault
-from carolo_sim.track import Obstacle, Scenario
+from carolo_course.config import RobotConfig
+from carolo_course.faults import Fault
+from carolo_course.track import Obstacle, Scenario
 
 FOREVER = 1e12  # s: the end of an open-ended fault window (XML-RPC has no infinity)
 

@@ -7,7 +7,7 @@ laser_filters' ScanShadowsFilter removes). Nowhere else are ranges displaced bey
 from __future__ import annotations
 
 import numpy as np
-from carolo_sim.config import Lidar
+from carolo_course.config import Lidar
 
 NO_BACKGROUND_DEPTH = 1.5  # m behind the edge a veil reaches when nothing is behind it
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from carolo_sim.track import Scenario
+from carolo_course.track import Scenario
 
 
 @dataclass

@@ -10,12 +10,12 @@ from pathlib import Path
 import numpy as np
 import rospy
 from carolo_sim.camera_scene import camera_scene
-from carolo_sim.config import RobotConfig, resolve_robot_config
-from carolo_sim.faults import SENSORS, FaultSchedule
-from carolo_sim.geometry import yaw_to_quat
+from carolo_course.config import RobotConfig, resolve_robot_config
+from carolo_course.faults import SENSORS, FaultSchedule
+from carolo_course.geometry import yaw_to_quat
 from carolo_sim.ros_time import drop_own_clock_subscription, set_own_time
 from carolo_sim.scheduler import RateSchedule
-from carolo_sim.track import Scenario, load_scenario
+from carolo_course.track import Scenario, load_scenario
 from carolo_sim.world import SimWorld
 from geometry_msgs.msg import Point, Pose, PoseArray, TransformStamped, Twist
 from nav_msgs.msg import Odometry

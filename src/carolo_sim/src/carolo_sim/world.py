@@ -11,10 +11,10 @@ from dataclasses import dataclass
 
 import numpy as np
 import pybullet as pb
-from carolo_sim.config import RobotConfig
-from carolo_sim.geometry import quat_to_yaw, transform
+from carolo_course.config import RobotConfig
+from carolo_course.geometry import quat_to_yaw, transform
 from carolo_sim.lidar import LidarModel
-from carolo_sim.track import Obstacle, Scenario
+from carolo_course.track import Obstacle, Scenario
 from pybullet_utils.bullet_client import BulletClient
 
 Vec3 = tuple[float, float, float]

@@ -18,8 +18,8 @@ inline Velocity turnOnTheSpot(const TebConfig& c, double yaw_error, const Veloci
   Velocity out;
   const double dv = c.acc_lim_x * dt;
   out.v = last.v > 0 ? std::max(0.0, last.v - dv) : std::min(0.0, last.v + dv);
-  const double target = std::copysign(std::min(c.max_vel_theta, std::sqrt(2.0 * c.acc_lim_theta * std::abs(yaw_error))),
-                                      yaw_error);
+  const double target =
+      std::copysign(std::min(c.max_vel_theta, std::sqrt(2.0 * c.acc_lim_theta * std::abs(yaw_error))), yaw_error);
   const double dw = c.acc_lim_theta * dt;
   out.omega = std::clamp(target, last.omega - dw, last.omega + dw);
   return out;

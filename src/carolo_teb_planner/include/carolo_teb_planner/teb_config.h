@@ -11,7 +11,7 @@ namespace carolo_teb_planner {
 struct FootprintModel {
   enum class Type { kPoint, kCircular, kPolygon };
   Type type = Type::kPoint;
-  double radius = 0.0;                   // circular
+  double radius = 0.0;                    // circular
   std::vector<Eigen::Vector2d> vertices;  // polygon, robot frame (x forward, y left), convex or not
 
   // Distance from the footprint placed at (x, y, theta) to the point (px, py); negative inside.
@@ -56,7 +56,7 @@ struct TebConfig {
   // Obstacles (from the local costmap)
   double min_obstacle_dist = 0.25;
   double inflation_dist = 0.6;
-  int obstacle_cost_threshold = 253;  // cells at or above (and not unknown) are obstacle points
+  int obstacle_cost_threshold = 253;           // cells at or above (and not unknown) are obstacle points
   double feasibility_obstacle_fraction = 0.5;  // a band closer than this * min_obstacle_dist collides
 
   // Optimisation
@@ -79,11 +79,11 @@ struct TebConfig {
 
   // Guards against the thesis's failures
   double max_extra_turn = 3.141592653589793;  // band rotation beyond the net heading change => loop
-  double feasibility_limit_tolerance = 0.25;   // relative excess of a limit the check tolerates
+  double feasibility_limit_tolerance = 0.25;  // relative excess of a limit the check tolerates
   bool oscillation_recovery = true;
-  double oscillation_filter_duration = 2.0;  // s of command history
-  double oscillation_omega_eps = 0.1;        // rad/s below which omega counts as no turn
-  int oscillation_sign_changes = 3;          // sign flips within the window => oscillating
+  double oscillation_filter_duration = 2.0;        // s of command history
+  double oscillation_omega_eps = 0.1;              // rad/s below which omega counts as no turn
+  int oscillation_sign_changes = 3;                // sign flips within the window => oscillating
   double oscillation_recovery_min_duration = 2.0;  // s the damping stays on
 
   // Empty when valid, else the first problem (parameter name and value).
@@ -106,9 +106,12 @@ T FootprintModel::distanceT(const T& x, const T& y, const T& theta, double px, d
   // The epsilon keeps the derivative finite when the point sits on the reference point.
   const T centre_dist = sqrt(dx * dx + dy * dy + T(1e-12));
   switch (type) {
-    case Type::kPoint: return centre_dist;
-    case Type::kCircular: return centre_dist - T(radius);
-    case Type::kPolygon: break;
+    case Type::kPoint:
+      return centre_dist;
+    case Type::kCircular:
+      return centre_dist - T(radius);
+    case Type::kPolygon:
+      break;
   }
   if (vertices.size() < 3) return centre_dist;
   const T c = cos(theta), s = sin(theta);

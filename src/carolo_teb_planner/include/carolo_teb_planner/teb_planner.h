@@ -41,17 +41,17 @@ const char* toString(BandIssue issue);
 struct PlanRequest {
   Pose2D robot;
   Velocity robot_vel;
-  std::vector<Pose2D> plan;      // the global plan in the grid's frame (any spacing, from near the robot)
-  bool plan_ends_at_goal = true; // the plan's last pose is the navigation goal (stop there)
-  double control_period = 0.2;   // s until the next command, for the acceleration limit on the command
+  std::vector<Pose2D> plan;       // the global plan in the grid's frame (any spacing, from near the robot)
+  bool plan_ends_at_goal = true;  // the plan's last pose is the navigation goal (stop there)
+  double control_period = 0.2;    // s until the next command, for the acceleration limit on the command
   const carolo_nav_core::CostGridView* grid = nullptr;
 };
 
 struct PlanResult {
   bool ok = false;
-  Velocity cmd;               // valid when ok; a braking command within acc limits otherwise
-  std::string message;        // why it failed / which fallback was used
-  int attempts = 0;           // 1: warm start, 2: re-initialised, 3: shrunk horizon
+  Velocity cmd;         // valid when ok; a braking command within acc limits otherwise
+  std::string message;  // why it failed / which fallback was used
+  int attempts = 0;     // 1: warm start, 2: re-initialised, 3: shrunk horizon
   bool oscillating = false;
 };
 

@@ -5,29 +5,25 @@
 #include <string>
 #include <vector>
 
-namespace dynamic_cost_layer
-{
+namespace dynamic_cost_layer {
 // Channel names as markfreespace publishes them.
 extern const char* const kInflationRadiusChannel;
 extern const char* const kMaxCostChannel;
 extern const char* const kMinCostChannel;
 
-struct CloudPoint
-{
+struct CloudPoint {
   double x = 0.0;
   double y = 0.0;
   double z = 0.0;
 };
 
-struct NamedChannel
-{
+struct NamedChannel {
   std::string name;
   std::vector<float> values;
 };
 
 // A disc still in the cloud's frame.
-struct SourceDisc
-{
+struct SourceDisc {
   CloudPoint centre;
   double radius = 0.0;
   double max_cost = 0.0;
@@ -38,8 +34,7 @@ struct SourceDisc
 // the number of points, is rejected whole (its values cannot be matched to points). A single bad
 // point (NaN/inf coordinate, NaN or negative radius, cost outside 0..254, MinCost above a
 // non-zero MaxCost) is dropped and the rest of the cloud is used.
-struct CloudCheck
-{
+struct CloudCheck {
   bool rejected = false;
   std::string rejection;       // why the whole cloud was rejected
   std::string rejection_kind;  // the same without counts, e.g. "no channel MinCost" (for throttling)

@@ -5,8 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace dynamic_cost_layer
-{
+namespace dynamic_cost_layer {
 // The same meaning as costmap_2d's cost values; the grid cells hold these bytes.
 constexpr unsigned char kFreeSpace = 0;
 constexpr unsigned char kNoInformation = 255;
@@ -14,8 +13,7 @@ constexpr double kMaxWritableCost = 254.0;
 
 // A non-owning view of a row-major cost grid: cell (i, j) is cells[j * size_x + i] and covers
 // [origin_x + i * resolution, origin_x + (i + 1) * resolution) in x (likewise in y).
-struct GridView
-{
+struct GridView {
   unsigned char* cells = nullptr;
   int size_x = 0;
   int size_y = 0;
@@ -26,8 +24,7 @@ struct GridView
 
 // One disc in the grid's frame: cost max_cost at the centre falling to min_cost at the rim.
 // max_cost == 0 makes it a clearing disc (every cell of it becomes free).
-struct CostDisc
-{
+struct CostDisc {
   double x = 0.0;
   double y = 0.0;
   double radius = 0.0;
@@ -37,8 +34,7 @@ struct CostDisc
 };
 
 // Inclusive cell-index bounds of what was written; empty while min_i > max_i.
-struct CellBounds
-{
+struct CellBounds {
   int min_i = 1;
   int min_j = 1;
   int max_i = 0;
@@ -64,9 +60,8 @@ inline int cellIndex(double coordinate, double origin, double resolution);
 // (same unit): max - d2 * (max - min) / r2, rounded to the nearest integer.
 unsigned char discCost(double d2, double r2, double max_cost, double min_cost);
 
-class DiscPainter
-{
-public:
+class DiscPainter {
+ public:
   // Paints one disc: a marking disc writes a cell only if it is unknown or cheaper than the new
   // cost; a clearing disc frees every cell. Returns the cells written (clipped to the grid).
   CellBounds paint(GridView& grid, const CostDisc& disc);
@@ -74,12 +69,11 @@ public:
   // Paints all marking discs first, then all clearing discs, so clearing wins whatever the order.
   CellBounds paintAll(GridView& grid, const std::vector<CostDisc>& discs);
 
-private:
+ private:
   std::vector<int> half_widths_;
 };
 
-inline int cellIndex(double coordinate, double origin, double resolution)
-{
+inline int cellIndex(double coordinate, double origin, double resolution) {
   return static_cast<int>(std::floor((coordinate - origin) / resolution));
 }
 

@@ -16,8 +16,7 @@
 
 #include "dynamic_cost_layer/disc_rasterizer.h"
 
-namespace dynamic_cost_layer
-{
+namespace dynamic_cost_layer {
 /**
  * Paints one disc per point of a sensor_msgs/PointCloud (channels InflationRadius, MaxCost,
  * MinCost, found by name) into its own grid, which keeps what it was told until cleared:
@@ -28,9 +27,8 @@ namespace dynamic_cost_layer
  * Parameters (~/<name>/): enabled (true), point_topic ("points"), transform_tolerance (0.3 s:
  * how long a cloud may wait for its transform), reset service ~/<name>/reset (std_srvs/Trigger).
  */
-class DynamicCostLayer : public carolo_costmap::CostmapLayer
-{
-public:
+class DynamicCostLayer : public carolo_costmap::CostmapLayer {
+ public:
   DynamicCostLayer() = default;
 
   void updateBounds(double robot_x, double robot_y, double robot_yaw, double* min_x, double* min_y, double* max_x,
@@ -45,10 +43,10 @@ public:
   // e.g. by the benchmark).
   void cloudCallback(const sensor_msgs::PointCloudConstPtr& cloud);
 
-protected:
+ protected:
   void onInitialize() override;
 
-private:
+ private:
   bool resetService(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
   // Checks, transforms and paints one cloud; false if it should wait for its transform.
   bool paintCloud(const sensor_msgs::PointCloud& cloud, double* min_x, double* min_y, double* max_x, double* max_y);
@@ -64,7 +62,7 @@ private:
 
   std::mutex pending_mutex_;
   std::vector<sensor_msgs::PointCloudConstPtr> pending_;
-  std::atomic<bool> reset_requested_{ false };
+  std::atomic<bool> reset_requested_{false};
   DiscPainter painter_;
   std::vector<CostDisc> discs_;
   std::map<std::string, ros::WallTime> last_warning_;

@@ -8,7 +8,7 @@ from collections import deque
 
 import numpy as np
 
-from road_detection.evaluation import planar_pose
+from carolo_course.geometry import planar_pose
 
 
 class OdometryBuffer:

@@ -1,0 +1,61 @@
+#ifndef CAROLO_PARAMS_PARAMS_H_
+#define CAROLO_PARAMS_PARAMS_H_
+
+// The workspace's one parameter policy for C++ (docs/DEVELOPING.md, "Parameters"):
+// an unset parameter takes its documented default; a set value of the wrong type or outside its
+// range is an error that names the parameter, the value and the allowed range. Nothing falls back
+// to a default after an error: the node or plugin stops at start-up.
+
+#include <ros/node_handle.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+namespace carolo_params {
+
+/** A parameter whose value cannot be used; the message names the parameter's full name. */
+class ParameterError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/** Throws ParameterError naming full_name unless min_value <= value <= max_value (NaN never passes). */
+template <typename T>
+void checkRange(const std::string& full_name, const T& value, const T& min_value, const T& max_value) {
+  if (!(value >= min_value) || !(value <= max_value)) {
+    std::ostringstream msg;
+    msg << "parameter '" << full_name << "' = " << value << " is outside [" << min_value << ", " << max_value << "]";
+    throw ParameterError(msg.str());
+  }
+}
+
+/** Reads nh/name (default_value if unset); a set value of the wrong type is an error, not a default. */
+template <typename T>
+T read(const ros::NodeHandle& nh, const std::string& name, const T& default_value) {
+  if (!nh.hasParam(name)) return default_value;
+  T value;
+  if (nh.getParam(name, value)) return value;
+  // An int where a double is expected ("width: 9") is a double.
+  if constexpr (std::is_floating_point<T>::value) {
+    int as_int;
+    if (nh.getParam(name, as_int)) return static_cast<T>(as_int);
+  }
+  throw ParameterError("parameter '" + nh.resolveName(name) + "' has the wrong type");
+}
+
+/** read() for numbers, checked to lie in [min_value, max_value]. */
+template <typename T>
+T readInRange(const ros::NodeHandle& nh, const std::string& name, const T& default_value, const T& min_value,
+              const T& max_value = std::numeric_limits<T>::max()) {
+  const T value = read(nh, name, default_value);
+  checkRange(nh.resolveName(name), value, min_value, max_value);
+  return value;
+}
+
+}  // namespace carolo_params
+
+#endif  // CAROLO_PARAMS_PARAMS_H_

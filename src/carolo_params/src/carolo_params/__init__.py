@@ -1,0 +1,80 @@
+"""The workspace's one parameter policy for Python (docs/DEVELOPING.md, "Parameters").
+
+An unset parameter takes its documented default; a set value of the wrong type or outside its range
+raises `ParameterError` naming the parameter, the value and the allowed range. Nothing falls back to
+a default after an error: at start-up the node stops (`carolo_params.ros.exit_on_error`), at run time
+(dynamic_reconfigure) the bad value is rejected and the old one kept (`carolo_params.ros.checked`).
+
+ROS-free: `get(name, default)` is any lookup (the nodes pass rospy's parameter server).
+"""
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable
+from typing import Any
+
+Getter = Callable[[str, Any], Any]
+
+
+class ParameterError(ValueError):
+    """A parameter whose value cannot be used; the message names it."""
+
+
+def _range_text(low: float, high: float, strict_low: bool) -> str:
+    if strict_low and high == math.inf:
+        return f"> {low:g}"
+    left = "(" if strict_low else "["
+    return f"{left}{low:g}, {high:g}]"
+
+
+def check_number(name: str, value: Any, low: float = -math.inf, high: float = math.inf, *,
+                 strict_low: bool = False, integer: bool = False) -> float:
+    """The value as a float (an int if `integer`), or ParameterError naming name, value and range."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        kind = "an integer" if integer else "a number"
+        raise ParameterError(f"parameter '{name}' must be {kind}, got {value!r}")
+    if integer and not float(value).is_integer():
+        raise ParameterError(f"parameter '{name}' must be an integer, got {value!r}")
+    number = float(value)
+    allowed_inf = number == math.inf and high == math.inf
+    if math.isnan(number) or (math.isinf(number) and not allowed_inf):
+        raise ParameterError(f"parameter '{name}' = {value} must be finite (allowed: {_range_text(low, high, strict_low)})")
+    if number < low or number > high or (strict_low and number <= low):
+        raise ParameterError(f"parameter '{name}' = {value} is outside {_range_text(low, high, strict_low)}")
+    return int(number) if integer else number
+
+
+def number(get: Getter, name: str, default: float, low: float = -math.inf, high: float = math.inf, *,
+           strict_low: bool = False) -> float:
+    return check_number(name, get(name, default), low, high, strict_low=strict_low)
+
+
+def integer(get: Getter, name: str, default: int, low: float = -math.inf, high: float = math.inf) -> int:
+    return int(check_number(name, get(name, default), low, high, integer=True))
+
+
+def boolean(get: Getter, name: str, default: bool) -> bool:
+    value = get(name, default)
+    if not isinstance(value, bool):
+        raise ParameterError(f"parameter '{name}' must be true or false, got {value!r}")
+    return value
+
+
+def string(get: Getter, name: str, default: str, choices: Iterable[str] | None = None) -> str:
+    value = get(name, default)
+    if not isinstance(value, str):
+        raise ParameterError(f"parameter '{name}' must be a string, got {value!r}")
+    allowed = list(choices) if choices is not None else None
+    if allowed is not None and value not in allowed:
+        raise ParameterError(f"parameter '{name}' = {value!r} is not one of {allowed}")
+    return value
+
+
+def number_list(get: Getter, name: str, default: list[float], length: int | None = None,
+                low: float = -math.inf, high: float = math.inf) -> list[float]:
+    value = get(name, default)
+    if not isinstance(value, (list, tuple)):
+        raise ParameterError(f"parameter '{name}' must be a list of numbers, got {value!r}")
+    if length is not None and len(value) != length:
+        raise ParameterError(f"parameter '{name}' must have {length} entries, got {len(value)}")
+    return [check_number(f"{name}[{i}]", v, low, high) for i, v in enumerate(value)]

@@ -1,0 +1,66 @@
+"""The Python parameter policy: defaults when unset, errors naming parameter, value and range."""
+import math
+
+import pytest
+
+import carolo_params as cp
+
+
+def getter(values: dict):
+    return lambda name, default: values.get(name, default)
+
+
+def test_unset_takes_the_default():
+    assert cp.number(getter({}), "rate", 10.0, 0.0, 100.0) == 10.0
+    assert cp.boolean(getter({}), "flag", True) is True
+    assert cp.string(getter({}), "frame", "odom") == "odom"
+
+
+@pytest.mark.parametrize("value, fragment", [
+    (-1.0, "'rate' = -1.0 is outside [0, 100]"),
+    (1e9, "is outside [0, 100]"),
+    (math.nan, "must be finite"),
+    ("fast", "must be a number"),
+    (True, "must be a number"),
+])
+def test_bad_numbers_name_parameter_value_and_range(value, fragment):
+    with pytest.raises(cp.ParameterError, match=fragment.replace("[", r"\[").replace("]", r"\]")):
+        cp.number(getter({"rate": value}), "rate", 10.0, 0.0, 100.0)
+
+
+def test_strict_lower_bound_and_infinity():
+    with pytest.raises(cp.ParameterError, match="> 0"):
+        cp.number(getter({"dt": 0.0}), "dt", 0.1, 0.0, strict_low=True)
+    assert cp.number(getter({"limit": math.inf}), "limit", 1.0, 0.0) == math.inf
+    with pytest.raises(cp.ParameterError, match="finite"):
+        cp.number(getter({"limit": math.inf}), "limit", 1.0, 0.0, 10.0)
+
+
+def test_integers_lists_and_choices():
+    assert cp.integer(getter({"n": 4.0}), "n", 1, 1, 10) == 4
+    with pytest.raises(cp.ParameterError, match="integer"):
+        cp.integer(getter({"n": 2.5}), "n", 1, 1, 10)
+    assert cp.number_list(getter({"g": [0.1, 2]}), "g", [], length=2, low=0.0) == [0.1, 2.0]
+    with pytest.raises(cp.ParameterError, match=r"'g\[1\]' = -2"):
+        cp.number_list(getter({"g": [0.1, -2]}), "g", [], length=2, low=0.0)
+    with pytest.raises(cp.ParameterError, match="2 entries"):
+        cp.number_list(getter({"g": [0.1]}), "g", [], length=2)
+    with pytest.raises(cp.ParameterError, match="not one of"):
+        cp.string(getter({"mode": "x"}), "mode", "a", choices=["a", "b"])
+    with pytest.raises(cp.ParameterError, match="true or false"):
+        cp.boolean(getter({"flag": 1}), "flag", False)
+
+
+def test_reconfigure_rejects_a_bad_request_and_keeps_the_old_values():
+    from carolo_params.ros import checked
+
+    applied = []
+
+    def validate(config: dict) -> float:
+        return cp.number(lambda n, d: config.get(n, d), "gain", 1.0, 0.0, 5.0)
+
+    callback = checked(validate, applied.append)
+    good, bad = {"gain": 2.0}, {"gain": 9.0}
+    assert callback(good, 0) is good and applied == [2.0]
+    assert callback(bad, 0) is good and applied == [2.0]   # rejected: the server gets the old values
+    assert callback({"gain": 3.0}, 0) == {"gain": 3.0} and applied == [2.0, 3.0]
