@@ -6,11 +6,30 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from ws_testing import devel_lib, require_devel
+from ws_testing import WS, devel_lib, require_devel
 
-BINARIES = sorted(
-    p for p in devel_lib().glob("*/test_*") if p.is_file() and os.access(p, os.X_OK)
-) if devel_lib().exists() else []
+
+def gtest_binaries() -> list[Path]:
+    if not devel_lib().exists():
+        return []
+    return sorted(p for p in devel_lib().glob("*/test_*") if p.is_file() and os.access(p, os.X_OK))
+
+
+def gtest_sources() -> list[Path]:
+    """Source files that declare gtests: each package with one must have built a binary."""
+    return sorted(p for p in (WS / "src").glob("*/test/*.cpp") if "TEST" in p.read_text())
+
+
+BINARIES = gtest_binaries()
+
+
+def test_gtest_binaries_were_built() -> None:
+    """An empty list would make this collector pass by running nothing."""
+    require_devel()
+    with_tests = {p.parents[1].name for p in gtest_sources()}
+    built = {p.parent.name for p in BINARIES}
+    assert with_tests, "no gtest sources found under src/*/test/"
+    assert with_tests <= built, f"packages with gtest sources but no test_* binary in devel/lib: {sorted(with_tests - built)}"
 
 
 @pytest.mark.parametrize("binary", BINARIES, ids=[f"{p.parent.name}/{p.name}" for p in BINARIES])

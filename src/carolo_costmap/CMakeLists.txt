@@ -8,8 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-set(CATKIN_DEPS roscpp geometry_msgs sensor_msgs nav_msgs map_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs
-    tf2_sensor_msgs)
+set(CATKIN_DEPS carolo_params roscpp geometry_msgs sensor_msgs nav_msgs map_msgs std_srvs tf2 tf2_ros
+    tf2_geometry_msgs tf2_sensor_msgs message_filters xmlrpcpp)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 # Debian's pluginlib is the ament-built one (with a catkin/rospack fallback); it exports a CMake target.
 find_package(pluginlib REQUIRED)

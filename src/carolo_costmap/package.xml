@@ -12,8 +12,12 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <depend>carolo_params</depend>
   <depend>roscpp</depend>
   <depend>pluginlib</depend>
+  <depend>boost</depend>
+  <depend>message_filters</depend>
+  <depend>xmlrpcpp</depend>
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>nav_msgs</depend>
@@ -26,6 +30,10 @@
 
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>rosbash</test_depend>
+  <!-- bench/bench_costmap.py -->
+  <test_depend>carolo_testing</test_depend>
 
   <export>
     <carolo_costmap plugin="${prefix}/costmap_plugins.xml"/>

@@ -6,12 +6,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs)
+find_package(catkin REQUIRED COMPONENTS carolo_params roscpp sensor_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES carolo_filters_core
-  CATKIN_DEPENDS roscpp sensor_msgs
+  CATKIN_DEPENDS carolo_params roscpp sensor_msgs
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})
@@ -30,6 +30,8 @@ target_link_libraries(bench_shadow_filter carolo_filters_core)
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_shadow_filter test/test_shadow_filter.cpp)
   target_link_libraries(test_shadow_filter carolo_filters_core gtest_main)
+  find_package(rostest REQUIRED)
+  add_rostest(test/shadow_filter_sim.test)
 endif()
 
 install(TARGETS carolo_filters_core scan_shadow_filter bench_shadow_filter

@@ -7,6 +7,7 @@
   <maintainer email="carolo@example.org">Carolo stack developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>carolo_params</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <test_depend>rosunit</test_depend>
@@ -14,4 +15,10 @@
   <test_depend>rospy</test_depend>
   <test_depend>carolo_sim</test_depend>
   <test_depend>carolo_description</test_depend>
+  <test_depend>carolo_course</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>python3-numpy</test_depend>
+  <test_depend>python3-rospkg</test_depend>
+  <!-- bench/bench_shadow_filter.py -->
+  <test_depend>carolo_testing</test_depend>
 </package>

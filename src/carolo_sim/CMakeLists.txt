@@ -39,7 +39,6 @@ install(TARGETS carolo_sim_camera camera_renderer
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY tracks scenarios DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 add_executable(bench_camera_renderer bench/bench_camera_renderer.cpp)
 target_link_libraries(bench_camera_renderer carolo_sim_camera ${OpenCV_LIBS})

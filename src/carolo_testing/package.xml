@@ -12,7 +12,7 @@
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rosgraph</exec_depend>
   <exec_depend>rospy</exec_depend>
-  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>catkin</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-psutil</exec_depend>
   <test_depend>python3-pytest</test_depend>

@@ -6,7 +6,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-set(CATKIN_DEPS carolo_costmap roscpp sensor_msgs geometry_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs)
+set(CATKIN_DEPS carolo_costmap carolo_params roscpp sensor_msgs geometry_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 # Debian's pluginlib is the ament-built one; it exports the pluginlib::pluginlib target.
 find_package(pluginlib REQUIRED)

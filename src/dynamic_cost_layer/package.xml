@@ -9,6 +9,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>carolo_costmap</depend>
+  <depend>carolo_params</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>geometry_msgs</depend>
@@ -19,6 +20,13 @@
   <depend>pluginlib</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>map_msgs</test_depend>
+  <test_depend>nav_msgs</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>python3-numpy</test_depend>
+  <!-- bench/*.py -->
+  <test_depend>carolo_testing</test_depend>
   <export>
     <carolo_costmap plugin="${prefix}/plugins.xml"/>
   </export>

@@ -1,48 +1,38 @@
 <launch>
-  <!-- The simulator, the robot description and (optionally) the oracle driver. -->
-  <arg name="scenario" default="default"/>          <!-- a shipped scenario name or a scenario file path -->
+  <!-- The simulator (carolo_sim/launch/sim.launch: simulator, camera renderer, description, oracle)
+       with the odometry tf of your choice: ekf (the default: carolo_localization's EKF with the
+       deployed config/ekf.yaml publishes odom -> base_footprint), sim (the simulator does, from wheel
+       odometry) or none (another node does). -->
+  <arg name="scenario" default="default"/>
   <arg name="robot_config" default="$(find carolo_description)/config/arlobot.yaml"/>
-  <arg name="real_time_factor" default="1.0"/>     <!-- 0 = as fast as possible -->
+  <arg name="real_time_factor" default="1.0"/>
   <arg name="seed" default="0"/>
-  <arg name="oracle" default="true"/>              <!-- drive with the ground-truth pure pursuit -->
+  <arg name="oracle" default="true"/>
   <arg name="oracle_speed" default="0.7"/>
-  <arg name="odom_tf" default="ekf"/>              <!-- ekf: carolo_localization's EKF publishes odom->base_footprint; sim: the simulator does, from wheel odometry; none: somebody else does -->
+  <arg name="odom_tf" default="ekf"/>
   <arg name="camera" default="true"/>
-  <arg name="camera_renderer" default="camera_renderer"/>  <!-- camera_renderer (C++) or camera_renderer_py -->
+  <arg name="camera_renderer" default="camera_renderer"/>
   <arg name="rviz" default="false"/>
-  <arg name="duration" default="0"/>               <!-- s of sim time, 0 = run until shut down -->
-  <arg name="sim_prefix" default=""/>              <!-- launch-prefix of the simulator (gdb, profilers) -->
+  <arg name="duration" default="0"/>
+  <arg name="sim_prefix" default=""/>
+  <arg name="config_dir" default="$(find carolo_bringup)/config"/>
 
-  <param name="use_sim_time" value="true"/>
-  <include file="$(find carolo_description)/launch/description.launch">
+  <include file="$(find carolo_sim)/launch/sim.launch">
+    <arg name="scenario" value="$(arg scenario)"/>
     <arg name="robot_config" value="$(arg robot_config)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="oracle" value="$(arg oracle)"/>
+    <arg name="oracle_speed" value="$(arg oracle_speed)"/>
+    <arg name="odom_tf" value="$(eval 'sim' if odom_tf == 'sim' else 'none')"/>
+    <arg name="camera" value="$(arg camera)"/>
+    <arg name="camera_renderer" value="$(arg camera_renderer)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="duration" value="$(arg duration)"/>
+    <arg name="sim_prefix" value="$(arg sim_prefix)"/>
   </include>
 
-  <node pkg="carolo_sim" type="simulator" name="simulator" output="screen" required="true"
-        launch-prefix="$(arg sim_prefix)">
-    <param name="scenario" value="$(arg scenario)"/>
-    <param name="robot_config" value="$(arg robot_config)"/>
-    <param name="real_time_factor" value="$(arg real_time_factor)"/>
-    <param name="seed" value="$(arg seed)"/>
-    <param name="camera_enabled" value="$(arg camera)"/>
-    <param name="duration" value="$(arg duration)"/>
-    <param name="publish_odom_tf" value="$(eval odom_tf == 'sim')"/>
-    <rosparam command="load" file="$(find carolo_bringup)/config/simulator.yaml"/>
-  </node>
-
-  <!-- renders a frame per camera trigger of the simulator, in its own process (a second core);
-       camera_renderer_py is the Python reference implementation of the same frames. Its time is each
-       trigger's exposure stamp, so it does not receive /clock (a socket write per tick saved). -->
-  <node if="$(arg camera)" pkg="carolo_sim" type="$(arg camera_renderer)" name="camera_renderer" required="true">
-    <remap from="/clock" to="camera_renderer/unused_clock"/>
-  </node>
-
-  <include if="$(eval odom_tf == 'ekf')" file="$(find carolo_localization)/launch/ekf.launch"/>
-
-  <node if="$(arg oracle)" pkg="carolo_sim" type="oracle_driver" name="oracle_driver">
-    <param name="scenario" value="$(arg scenario)"/>
-    <param name="speed" value="$(arg oracle_speed)"/>
-  </node>
-
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find carolo_bringup)/rviz/sim.rviz"/>
+  <include if="$(eval odom_tf == 'ekf')" file="$(find carolo_localization)/launch/ekf.launch">
+    <arg name="config" value="$(arg config_dir)/ekf.yaml"/>
+  </include>
 </launch>

@@ -11,7 +11,7 @@
   <arg name="duration" default="0"/>
   <arg name="config_dir" default="$(find carolo_bringup)/config"/>
 
-  <include file="$(find carolo_bringup)/launch/sim.launch">
+  <include file="$(find carolo_sim)/launch/sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="robot_config" value="$(arg robot_config)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>

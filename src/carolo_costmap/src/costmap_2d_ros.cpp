@@ -1,8 +1,8 @@
 #include <carolo_costmap/costmap_2d_ros.h>
 #include <carolo_costmap/footprint.h>
 #include <carolo_costmap/footprint_params.h>
-#include <carolo_costmap/params.h>
 
+#include <carolo_params/params.h>
 #include <geometry_msgs/PolygonStamped.h>
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -14,6 +14,8 @@
 
 namespace carolo_costmap {
 namespace {
+using carolo_params::ParameterError;
+
 std::string xmlString(XmlRpc::XmlRpcValue& entry, const char* key, const std::string& param, int index) {
   if (entry.getType() != XmlRpc::XmlRpcValue::TypeStruct || !entry.hasMember(key) ||
       entry[key].getType() != XmlRpc::XmlRpcValue::TypeString) {
@@ -34,20 +36,20 @@ Costmap2DROS::Costmap2DROS(const std::string& name, tf2_ros::Buffer& tf)
       shutdown_(false),
       have_pose_(false) {
   const ros::NodeHandle& nh = private_nh_;
-  global_frame_ = readParam<std::string>(nh, "global_frame", "map");
-  robot_base_frame_ = readParam<std::string>(nh, "robot_base_frame", "base_link");
-  transform_tolerance_ = readParamInRange(nh, "transform_tolerance", 0.3, 0.0, 60.0);
-  update_frequency_ = readParamInRange(nh, "update_frequency", 5.0, 1e-3, 1000.0);
-  publish_frequency_ = readParamInRange(nh, "publish_frequency", 0.0, 0.0, 1000.0);
-  const bool rolling_window = readParam(nh, "rolling_window", false);
-  const bool track_unknown_space = readParam(nh, "track_unknown_space", false);
-  const bool always_send_full_costmap = readParam(nh, "always_send_full_costmap", false);
-  const double resolution = readParamInRange(nh, "resolution", 0.05, 1e-4, 100.0);
-  const double width = readParamInRange(nh, "width", 10.0, resolution, 1e5);
-  const double height = readParamInRange(nh, "height", 10.0, resolution, 1e5);
-  const double origin_x = readParam(nh, "origin_x", 0.0);
-  const double origin_y = readParam(nh, "origin_y", 0.0);
-  footprint_padding_ = readParamInRange(nh, "footprint_padding", 0.01, -10.0, 10.0);
+  global_frame_ = carolo_params::read<std::string>(nh, "global_frame", "map");
+  robot_base_frame_ = carolo_params::read<std::string>(nh, "robot_base_frame", "base_link");
+  transform_tolerance_ = carolo_params::readInRange(nh, "transform_tolerance", 0.3, 0.0, 60.0);
+  update_frequency_ = carolo_params::readInRange(nh, "update_frequency", 5.0, 1e-3, 1000.0);
+  publish_frequency_ = carolo_params::readInRange(nh, "publish_frequency", 0.0, 0.0, 1000.0);
+  const bool rolling_window = carolo_params::read(nh, "rolling_window", false);
+  const bool track_unknown_space = carolo_params::read(nh, "track_unknown_space", false);
+  const bool always_send_full_costmap = carolo_params::read(nh, "always_send_full_costmap", false);
+  const double resolution = carolo_params::readInRange(nh, "resolution", 0.05, 1e-4, 100.0);
+  const double width = carolo_params::readInRange(nh, "width", 10.0, resolution, 1e5);
+  const double height = carolo_params::readInRange(nh, "height", 10.0, resolution, 1e5);
+  const double origin_x = carolo_params::readInRange(nh, "origin_x", 0.0, -1e6, 1e6);
+  const double origin_y = carolo_params::readInRange(nh, "origin_y", 0.0, -1e6, 1e6);
+  footprint_padding_ = carolo_params::readInRange(nh, "footprint_padding", 0.01, -10.0, 10.0);
   if (global_frame_.empty()) throw ParameterError("parameter '" + nh.resolveName("global_frame") + "' is empty");
   if (robot_base_frame_.empty())
     throw ParameterError("parameter '" + nh.resolveName("robot_base_frame") + "' is empty");
@@ -58,7 +60,12 @@ Costmap2DROS::Costmap2DROS(const std::string& name, tf2_ros::Buffer& tf)
   const auto cells_y = static_cast<unsigned int>(std::lround(height / resolution));
   layered_costmap_->resizeMap(cells_x, cells_y, resolution, origin_x, origin_y);
 
-  setUnpaddedRobotFootprint(makeFootprintFromParams(nh));
+  const FootprintFromParams footprint = readFootprintParams(nh);
+  if (footprint.warning.empty())
+    ROS_INFO("%s: footprint from '%s'", name_.c_str(), footprint.parameter.c_str());
+  else
+    ROS_WARN("%s: %s", name_.c_str(), footprint.warning.c_str());
+  setUnpaddedRobotFootprint(footprint.points);
   loadPlugins(nh);
   // Layers sized and told the footprint after they all exist, as costmap_2d does.
   layered_costmap_->resizeMap(cells_x, cells_y, resolution, origin_x, origin_y);
@@ -235,17 +242,15 @@ void Costmap2DROS::mapUpdateLoop() {
 void Costmap2DROS::loadSensorRates() {
   for (const auto& plugin : *layered_costmap_->getPlugins()) {
     const ros::NodeHandle layer_nh("~/" + plugin->getName());
-    std::string sources;
-    if (!layer_nh.getParam("observation_sources", sources)) continue;
+    const std::string sources = carolo_params::read<std::string>(layer_nh, "observation_sources", "");
     std::istringstream names(sources);
     std::string source;
     while (names >> source) {
       const ros::NodeHandle source_nh(layer_nh, source);
-      std::string topic = source;
-      source_nh.getParam("topic", topic);
-      double rate = 0.0;  // the layer itself rejects invalid values
-      source_nh.getParam("expected_update_rate", rate);
-      if (std::isfinite(rate) && rate > 0.0) sensor_rates_[plugin->getName()].push_back(SensorRate{topic, rate});
+      // The layer has checked these values already (a bad one stopped it).
+      const std::string topic = carolo_params::read<std::string>(source_nh, "topic", source);
+      const double rate = carolo_params::read(source_nh, "expected_update_rate", 0.0);
+      if (rate > 0.0) sensor_rates_[plugin->getName()].push_back(SensorRate{topic, rate});
     }
   }
 }

@@ -76,10 +76,17 @@ void transformFootprint(double x, double y, double theta, const std::vector<geom
     oriented_footprint.push_back(makePoint(x + (p.x * cos_th - p.y * sin_th), y + (p.x * sin_th + p.y * cos_th)));
 }
 
+namespace {
+// -1, 0 or +1: a coordinate that is exactly 0 stays 0 when padded (copysign would move it by +padding).
+double sign0(double value) {
+  return value < 0.0 ? -1.0 : (value > 0.0 ? 1.0 : 0.0);
+}
+}  // namespace
+
 void padFootprint(std::vector<geometry_msgs::Point>& footprint, double padding) {
   for (auto& p : footprint) {
-    p.x += std::copysign(padding, p.x);
-    p.y += std::copysign(padding, p.y);
+    p.x += sign0(p.x) * padding;
+    p.y += sign0(p.y) * padding;
   }
 }
 

@@ -1,5 +1,6 @@
 #include <carolo_costmap/footprint_params.h>
-#include <carolo_costmap/params.h>
+#include <carolo_params/params.h>
+#include <ros/console.h>
 
 #include <sstream>
 
@@ -39,16 +40,41 @@ std::vector<geometry_msgs::Point> makeFootprintFromXMLRPC(XmlRpc::XmlRpcValue& f
   return footprint;
 }
 
-std::vector<geometry_msgs::Point> makeFootprintFromParams(const ros::NodeHandle& nh) {
-  if (nh.hasParam("footprint")) {
+FootprintFromParams readFootprintParams(const ros::NodeHandle& nh) {
+  FootprintFromParams result;
+  // searchParam looks in nh's namespace and then in its parents (costmap_2d's lookup), so that one
+  // move_base/footprint serves the local and the global costmap.
+  std::string footprint_name;
+  if (nh.searchParam("footprint", footprint_name)) {
     XmlRpc::XmlRpcValue value;
-    nh.getParam("footprint", value);
-    const bool empty_list = value.getType() == XmlRpc::XmlRpcValue::TypeArray && value.size() == 0;
-    const bool empty_string = value.getType() == XmlRpc::XmlRpcValue::TypeString &&
+    nh.getParam(footprint_name, value);
+    const bool means_radius = value.getType() == XmlRpc::XmlRpcValue::TypeString &&
                               (static_cast<std::string>(value).empty() || static_cast<std::string>(value) == "[]");
-    if (!empty_list && !empty_string) return makeFootprintFromXMLRPC(value, nh.resolveName("footprint"));
+    if (!means_radius) {
+      result.points = makeFootprintFromXMLRPC(value, footprint_name);
+      result.parameter = footprint_name;
+      return result;
+    }
   }
-  const double radius = readParamInRange(nh, "robot_radius", 0.46, 0.0, 100.0);
-  return makeFootprintFromRadius(radius);
+  std::string radius_name;
+  if (nh.searchParam("robot_radius", radius_name)) {
+    const double radius = carolo_params::readInRange(nh, radius_name, kDefaultRobotRadius, 0.0, 100.0);
+    result.points = makeFootprintFromRadius(radius);
+    result.parameter = radius_name;
+    return result;
+  }
+  std::ostringstream warning;
+  warning << "no footprint and no robot_radius in '" << nh.getNamespace()
+          << "' or its parents (parameters 'footprint', 'robot_radius'); using the default robot_radius "
+          << kDefaultRobotRadius << " m";
+  result.warning = warning.str();
+  result.points = makeFootprintFromRadius(kDefaultRobotRadius);
+  return result;
+}
+
+std::vector<geometry_msgs::Point> makeFootprintFromParams(const ros::NodeHandle& nh) {
+  FootprintFromParams footprint = readFootprintParams(nh);
+  if (!footprint.warning.empty()) ROS_WARN("%s", footprint.warning.c_str());
+  return footprint.points;
 }
 }  // namespace carolo_costmap

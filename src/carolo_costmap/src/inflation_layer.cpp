@@ -1,6 +1,6 @@
 #include <carolo_costmap/inflation_layer.h>
-#include <carolo_costmap/params.h>
 
+#include <carolo_params/params.h>
 #include <ros/ros.h>
 #include <pluginlib/class_list_macros.hpp>
 
@@ -11,10 +11,10 @@ PLUGINLIB_EXPORT_CLASS(carolo_costmap::InflationLayer, carolo_costmap::Layer)
 namespace carolo_costmap {
 void InflationLayer::onInitialize() {
   ros::NodeHandle nh("~/" + name_);
-  enabled_ = readParam(nh, "enabled", true);
-  inflation_radius_ = readParamInRange(nh, "inflation_radius", 0.55, 0.0, 100.0);
-  cost_scaling_factor_ = readParamInRange(nh, "cost_scaling_factor", 10.0, 0.0);
-  inflate_unknown_ = readParam(nh, "inflate_unknown", false);
+  enabled_ = carolo_params::read(nh, "enabled", true);
+  inflation_radius_ = carolo_params::readInRange(nh, "inflation_radius", 0.55, 0.0, 100.0);
+  cost_scaling_factor_ = carolo_params::readInRange(nh, "cost_scaling_factor", 10.0, 0.0);
+  inflate_unknown_ = carolo_params::read(nh, "inflate_unknown", false);
   current_ = true;
   configureInflater();
 }

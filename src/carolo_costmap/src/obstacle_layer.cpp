@@ -1,8 +1,8 @@
 #include <carolo_costmap/footprint.h>
 #include <carolo_costmap/obstacle_grid.h>
 #include <carolo_costmap/obstacle_layer.h>
-#include <carolo_costmap/params.h>
 
+#include <carolo_params/params.h>
 #include <sensor_msgs/point_cloud_conversion.h>
 #include <pluginlib/class_list_macros.hpp>
 
@@ -24,6 +24,14 @@ const char* failureReasonText(tf2_ros::FilterFailureReason reason) {
   }
 }
 
+// costmap_2d looks the ranges up with searchParam: in the source's namespace, then the layer's, the
+// costmap's and further up, so that one value can serve all sources.
+double readSearchedRange(const ros::NodeHandle& source_node, const std::string& name, double default_value) {
+  std::string full_name;
+  if (!source_node.searchParam(name, full_name)) return default_value;
+  return carolo_params::readInRange(source_node, full_name, default_value, 0.0);
+}
+
 std::vector<std::string> splitSources(const std::string& sources) {
   std::istringstream ss(sources);
   std::vector<std::string> names;
@@ -43,44 +51,60 @@ void ObstacleLayer::warnDropped(const std::string& topic, const std::string& wha
   ROS_WARN_THROTTLE(5.0, "%s: message on '%s' dropped: %s", name_.c_str(), topic.c_str(), what.c_str());
 }
 
+template <typename Message>
+void ObstacleLayer::subscribeSource(ros::NodeHandle& g_nh, const std::string& topic,
+                                    const std::function<void(const boost::shared_ptr<const Message>&)>& callback) {
+  const uint32_t queue_size = 50;
+  auto sub = std::make_shared<message_filters::Subscriber<Message> >(g_nh, topic, queue_size);
+  auto filter = std::make_shared<tf2_ros::MessageFilter<Message> >(*sub, *tf_, global_frame_, queue_size, g_nh);
+  filter->registerCallback(boost::function<void(const boost::shared_ptr<const Message>&)>(callback));
+  filter->registerFailureCallback(
+      [this, topic](const boost::shared_ptr<const Message>&, tf2_ros::FilterFailureReason reason) {
+        warnDropped(topic, failureReasonText(reason));
+      });
+  observation_subscribers_.push_back(sub);
+  observation_notifiers_.push_back(filter);
+  resubscribers_.push_back([sub]() { sub->subscribe(); });
+}
+
 void ObstacleLayer::onInitialize() {
   ros::NodeHandle nh("~/" + name_);
   ros::NodeHandle g_nh;
   rolling_window_ = layered_costmap_->isRolling();
   global_frame_ = layered_costmap_->getGlobalFrameID();
 
-  enabled_ = readParam(nh, "enabled", true);
-  footprint_clearing_enabled_ = readParam(nh, "footprint_clearing_enabled", true);
-  max_obstacle_height_ = readParamInRange(nh, "max_obstacle_height", 2.0, -1e9);
-  combination_method_ = readParamInRange(nh, "combination_method", 1, 0, 1);
-  const bool track_unknown_space = readParam(nh, "track_unknown_space", layered_costmap_->isTrackingUnknown());
+  enabled_ = carolo_params::read(nh, "enabled", true);
+  footprint_clearing_enabled_ = carolo_params::read(nh, "footprint_clearing_enabled", true);
+  max_obstacle_height_ = carolo_params::readInRange(nh, "max_obstacle_height", 2.0, -1e9);
+  combination_method_ = carolo_params::readInRange(nh, "combination_method", 1, 0, 1);
+  const bool track_unknown_space = carolo_params::read(nh, "track_unknown_space", layered_costmap_->isTrackingUnknown());
   default_value_ = track_unknown_space ? NO_INFORMATION : FREE_SPACE;
-  const double transform_tolerance = readParamInRange(nh, "transform_tolerance", 0.2, 0.0);
-  const std::string sources = readParam<std::string>(nh, "observation_sources", "");
+  const double transform_tolerance = carolo_params::readInRange(nh, "transform_tolerance", 0.2, 0.0);
+  const std::string sources = carolo_params::read<std::string>(nh, "observation_sources", "");
 
   CostmapLayer::matchSize();
   current_ = true;
 
   for (const std::string& source : splitSources(sources)) {
     ros::NodeHandle source_node(nh, source);
-    const std::string topic = readParam<std::string>(source_node, "topic", source);
-    const std::string sensor_frame = readParam<std::string>(source_node, "sensor_frame", "");
-    const double observation_keep_time = readParamInRange(source_node, "observation_persistence", 0.0, 0.0);
-    const double expected_update_rate = readParamInRange(source_node, "expected_update_rate", 0.0, 0.0);
-    const std::string data_type = readParam<std::string>(source_node, "data_type", "PointCloud");
-    const double min_obstacle_height = readParam(source_node, "min_obstacle_height", 0.0);
-    const double max_obstacle_height = readParam(source_node, "max_obstacle_height", 2.0);
-    const bool inf_is_valid = readParam(source_node, "inf_is_valid", false);
-    const bool clearing = readParam(source_node, "clearing", false);
-    const bool marking = readParam(source_node, "marking", true);
-    const double obstacle_range = readParamInRange(source_node, "obstacle_range", 2.5, 0.0);
-    const double raytrace_range = readParamInRange(source_node, "raytrace_range", 3.0, 0.0);
+    const std::string topic = carolo_params::read<std::string>(source_node, "topic", source);
+    const std::string sensor_frame = carolo_params::read<std::string>(source_node, "sensor_frame", "");
+    const double observation_keep_time = carolo_params::readInRange(source_node, "observation_persistence", 0.0, 0.0);
+    const double expected_update_rate = carolo_params::readInRange(source_node, "expected_update_rate", 0.0, 0.0);
+    const std::string data_type = carolo_params::read<std::string>(source_node, "data_type", "PointCloud");
+    const double min_obstacle_height = carolo_params::read(source_node, "min_obstacle_height", 0.0);
+    const double max_obstacle_height = carolo_params::read(source_node, "max_obstacle_height", 2.0);
+    const bool inf_is_valid = carolo_params::read(source_node, "inf_is_valid", false);
+    const bool clearing = carolo_params::read(source_node, "clearing", false);
+    const bool marking = carolo_params::read(source_node, "marking", true);
+    const double obstacle_range = readSearchedRange(source_node, "obstacle_range", 2.5);
+    const double raytrace_range = readSearchedRange(source_node, "raytrace_range", 3.0);
 
     if (!(min_obstacle_height <= max_obstacle_height))
-      throw ParameterError("parameters '" + source_node.resolveName("min_obstacle_height") + "' must not exceed '" +
+      throw carolo_params::ParameterError("parameters '" + source_node.resolveName("min_obstacle_height") + "' must not exceed '" +
                            source_node.resolveName("max_obstacle_height") + "'");
     if (data_type != "LaserScan" && data_type != "PointCloud2" && data_type != "PointCloud")
-      throw ParameterError("parameter '" + source_node.resolveName("data_type") + "' = '" + data_type +
+      throw carolo_params::ParameterError("parameter '" + source_node.resolveName("data_type") + "' = '" + data_type +
                            "' is not one of LaserScan, PointCloud2, PointCloud");
     if (inf_is_valid && data_type != "LaserScan")
       ROS_WARN("%s: inf_is_valid only applies to LaserScan sources; ignored for '%s'", name_.c_str(), source.c_str());
@@ -95,53 +119,21 @@ void ObstacleLayer::onInitialize() {
     ROS_DEBUG("%s: source %s on %s (%s), marking %d clearing %d", name_.c_str(), source.c_str(), topic.c_str(),
               data_type.c_str(), marking, clearing);
 
-    const uint32_t queue_size = 50;
-    auto on_failure = [this, topic](const std::string& reason) { warnDropped(topic, reason); };
     if (data_type == "LaserScan") {
-      auto sub = std::make_shared<message_filters::Subscriber<sensor_msgs::LaserScan> >(g_nh, topic, 50);
-      auto filter = std::make_shared<tf2_ros::MessageFilter<sensor_msgs::LaserScan> >(*sub, *tf_, global_frame_,
-                                                                                      queue_size, g_nh);
       const bool valid_inf = inf_is_valid;
-      filter->registerCallback(boost::function<void(const sensor_msgs::LaserScanConstPtr&)>(
-          [this, buffer, valid_inf](const sensor_msgs::LaserScanConstPtr& m) {
+      subscribeSource<sensor_msgs::LaserScan>(
+          g_nh, topic, [this, buffer, valid_inf](const sensor_msgs::LaserScanConstPtr& m) {
             if (valid_inf)
               laserScanValidInfCallback(m, buffer);
             else
               laserScanCallback(m, buffer);
-          }));
-      filter->registerFailureCallback(
-          [on_failure](const sensor_msgs::LaserScanConstPtr&, tf2_ros::FilterFailureReason r) {
-            on_failure(failureReasonText(r));
           });
-      observation_subscribers_.push_back(sub);
-      observation_notifiers_.push_back(filter);
-      resubscribers_.push_back([sub]() { sub->subscribe(); });
     } else if (data_type == "PointCloud2") {
-      auto sub = std::make_shared<message_filters::Subscriber<sensor_msgs::PointCloud2> >(g_nh, topic, 50);
-      auto filter = std::make_shared<tf2_ros::MessageFilter<sensor_msgs::PointCloud2> >(*sub, *tf_, global_frame_,
-                                                                                        queue_size, g_nh);
-      filter->registerCallback(boost::function<void(const sensor_msgs::PointCloud2ConstPtr&)>(
-          [this, buffer](const sensor_msgs::PointCloud2ConstPtr& m) { pointCloud2Callback(m, buffer); }));
-      filter->registerFailureCallback(
-          [on_failure](const sensor_msgs::PointCloud2ConstPtr&, tf2_ros::FilterFailureReason r) {
-            on_failure(failureReasonText(r));
-          });
-      observation_subscribers_.push_back(sub);
-      observation_notifiers_.push_back(filter);
-      resubscribers_.push_back([sub]() { sub->subscribe(); });
+      subscribeSource<sensor_msgs::PointCloud2>(
+          g_nh, topic, [this, buffer](const sensor_msgs::PointCloud2ConstPtr& m) { pointCloud2Callback(m, buffer); });
     } else {
-      auto sub = std::make_shared<message_filters::Subscriber<sensor_msgs::PointCloud> >(g_nh, topic, 50);
-      auto filter = std::make_shared<tf2_ros::MessageFilter<sensor_msgs::PointCloud> >(*sub, *tf_, global_frame_,
-                                                                                       queue_size, g_nh);
-      filter->registerCallback(boost::function<void(const sensor_msgs::PointCloudConstPtr&)>(
-          [this, buffer](const sensor_msgs::PointCloudConstPtr& m) { pointCloudCallback(m, buffer); }));
-      filter->registerFailureCallback(
-          [on_failure](const sensor_msgs::PointCloudConstPtr&, tf2_ros::FilterFailureReason r) {
-            on_failure(failureReasonText(r));
-          });
-      observation_subscribers_.push_back(sub);
-      observation_notifiers_.push_back(filter);
-      resubscribers_.push_back([sub]() { sub->subscribe(); });
+      subscribeSource<sensor_msgs::PointCloud>(
+          g_nh, topic, [this, buffer](const sensor_msgs::PointCloudConstPtr& m) { pointCloudCallback(m, buffer); });
     }
     if (!sensor_frame.empty()) observation_notifiers_.back()->setTargetFrames({global_frame_, sensor_frame});
   }

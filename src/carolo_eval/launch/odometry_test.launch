@@ -5,7 +5,7 @@
   <arg name="real_time_factor" default="2.0"/>  <!-- headroom on 2 cores: at "as fast as possible" the oracle and EKFs starve -->
   <arg name="seed" default="0"/>
   <arg name="oracle_speed" default="0.7"/>
-  <include file="$(find carolo_bringup)/launch/sim.launch">
+  <include file="$(find carolo_sim)/launch/sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>

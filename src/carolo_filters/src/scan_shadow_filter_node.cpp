@@ -1,6 +1,8 @@
 // scan -> scan_filtered: removes mixed-pixel veil points (see carolo_filters::ShadowFilter).
 #include <cmath>
+#include <memory>
 
+#include <carolo_params/params.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 
@@ -9,7 +11,7 @@
 namespace {
 class ScanShadowFilterNode {
  public:
-  ScanShadowFilterNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : filter_(readParams(private_nh)) {
+  ScanShadowFilterNode(ros::NodeHandle& nh, const ros::NodeHandle& private_nh) : filter_(readParams(private_nh)) {
     const auto& p = filter_.params();
     publisher_ = nh.advertise<sensor_msgs::LaserScan>("scan_filtered", 10);
     subscriber_ = nh.subscribe("scan", 10, &ScanShadowFilterNode::onScan, this);
@@ -19,15 +21,18 @@ class ScanShadowFilterNode {
   }
 
  private:
-  static carolo_filters::ShadowFilterParams readParams(ros::NodeHandle& private_nh) {
+  // Out-of-range or mistyped values throw carolo_params::ParameterError naming the parameter.
+  static carolo_filters::ShadowFilterParams readParams(const ros::NodeHandle& private_nh) {
+    using carolo_filters::kMaxAngleRange;
+    using carolo_filters::kMinAngleRange;
+    using carolo_filters::kNeighborsRange;
+    using carolo_filters::kWindowRange;
     carolo_filters::ShadowFilterParams p;
-    private_nh.param("min_angle", p.min_angle, p.min_angle);
-    private_nh.param("max_angle", p.max_angle, p.max_angle);
-    private_nh.param("neighbors", p.neighbors, p.neighbors);
-    private_nh.param("window", p.window, p.window);
-    private_nh.param("remove_shadow_start_point", p.remove_shadow_start_point, p.remove_shadow_start_point);
-    for (const std::string& message : carolo_filters::clampParams(p))
-      ROS_WARN("scan_shadow_filter: %s", message.c_str());
+    p.min_angle = carolo_params::readInRange(private_nh, "min_angle", p.min_angle, kMinAngleRange.low, kMinAngleRange.high);
+    p.max_angle = carolo_params::readInRange(private_nh, "max_angle", p.max_angle, kMaxAngleRange.low, kMaxAngleRange.high);
+    p.neighbors = carolo_params::readInRange(private_nh, "neighbors", p.neighbors, kNeighborsRange.low, kNeighborsRange.high);
+    p.window = carolo_params::readInRange(private_nh, "window", p.window, kWindowRange.low, kWindowRange.high);
+    p.remove_shadow_start_point = carolo_params::read(private_nh, "remove_shadow_start_point", p.remove_shadow_start_point);
     return p;
   }
 
@@ -59,7 +64,13 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "scan_shadow_filter");
   ros::NodeHandle nh;
   ros::NodeHandle private_nh("~");
-  ScanShadowFilterNode node(nh, private_nh);
+  std::unique_ptr<ScanShadowFilterNode> node;
+  try {
+    node = std::make_unique<ScanShadowFilterNode>(nh, private_nh);
+  } catch (const carolo_params::ParameterError& e) {
+    ROS_FATAL("scan_shadow_filter: cannot start: %s", e.what());
+    return 1;
+  }
   ros::spin();
   return 0;
 }

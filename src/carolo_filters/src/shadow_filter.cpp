@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace carolo_filters {
 namespace {
@@ -19,29 +20,25 @@ double tanOrInfinity(double deg) {
 }
 
 template <typename T>
-void clampInto(T& value, T low, T high, const char* name, std::vector<std::string>& messages) {
-  if (!(value >= low && value <= high)) {
-    const T fixed = std::isnan(static_cast<double>(value)) ? low : std::clamp(value, low, high);
-    std::ostringstream out;
-    out << name << " " << value << " outside [" << low << ", " << high << "], using " << fixed;
-    messages.push_back(out.str());
-    value = fixed;
-  }
+void checkInRange(T value, const ParamRange<T>& range, const char* name) {
+  if (value >= range.low && value <= range.high) return;
+  std::ostringstream out;
+  out << "shadow filter parameter " << name << " = " << value << " is outside [" << range.low << ", " << range.high
+      << "]";
+  throw std::invalid_argument(out.str());
 }
 }  // namespace
 
-std::vector<std::string> clampParams(ShadowFilterParams& params) {
-  std::vector<std::string> messages;
-  clampInto(params.min_angle, 0.0, 90.0, "min_angle", messages);
-  clampInto(params.max_angle, 90.0, 180.0, "max_angle", messages);
-  clampInto(params.neighbors, 0, 1000, "neighbors", messages);
-  clampInto(params.window, 0, 1000, "window", messages);
-  return messages;
+void validateParams(const ShadowFilterParams& params) {
+  checkInRange(params.min_angle, kMinAngleRange, "min_angle");
+  checkInRange(params.max_angle, kMaxAngleRange, "max_angle");
+  checkInRange(params.neighbors, kNeighborsRange, "neighbors");
+  checkInRange(params.window, kWindowRange, "window");
 }
 
 ShadowFilter::ShadowFilter(const ShadowFilterParams& params)
     : params_(params), prepared_increment_(std::numeric_limits<double>::quiet_NaN()) {
-  clampParams(params_);
+  validateParams(params_);
   min_angle_tan_ = tanOrInfinity(params_.min_angle);
   max_angle_tan_ = tanOrInfinity(180.0 - params_.max_angle);
 }

@@ -1,12 +1,15 @@
 #include "carolo_teb_planner/teb_local_planner_ros.h"
 #include "carolo_teb_planner/goal_approach.h"
+#include "carolo_teb_planner/read_teb_config.h"
 
 #include <cmath>
-#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <carolo_costmap/costmap_2d.h>
 #include <carolo_costmap/costmap_2d_ros.h>
 #include <carolo_costmap/costmap_snapshot.h>
+#include <carolo_params/params.h>
 #include <nav_msgs/Path.h>
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -22,95 +25,50 @@ double yawOf(const geometry_msgs::Quaternion& q) {
   return tf2::getYaw(q);
 }
 
-FootprintModel readFootprint(const ros::NodeHandle& nh) {
-  FootprintModel fp;
-  std::string type = "point";
-  nh.param<std::string>("footprint_model/type", type, type);
-  if (type == "point") {
-    fp.type = FootprintModel::Type::kPoint;
-  } else if (type == "circular") {
-    fp.type = FootprintModel::Type::kCircular;
-    nh.param("footprint_model/radius", fp.radius, 0.2);
-  } else if (type == "polygon") {
-    fp.type = FootprintModel::Type::kPolygon;
-    XmlRpc::XmlRpcValue list;
-    if (!nh.getParam("footprint_model/vertices", list) || list.getType() != XmlRpc::XmlRpcValue::TypeArray)
-      throw std::invalid_argument(nh.getNamespace() + "/footprint_model/vertices must be a list of [x, y]");
-    for (int i = 0; i < list.size(); ++i) {
-      if (list[i].getType() != XmlRpc::XmlRpcValue::TypeArray || list[i].size() != 2)
-        throw std::invalid_argument(nh.getNamespace() + "/footprint_model/vertices[" + std::to_string(i) +
-                                    "] must be [x, y]");
-      auto num = [](XmlRpc::XmlRpcValue& v) {
-        return v.getType() == XmlRpc::XmlRpcValue::TypeInt ? static_cast<double>(static_cast<int>(v))
-                                                           : static_cast<double>(v);
-      };
-      fp.vertices.emplace_back(num(list[i][0]), num(list[i][1]));
-    }
-  } else {
-    throw std::invalid_argument(nh.getNamespace() + "/footprint_model/type must be point, circular or polygon (got " +
-                                type + ")");
+// The parameter server below nh as a source for readTebConfig, through carolo_params::read.
+class RosParams {
+ public:
+  explicit RosParams(const ros::NodeHandle& nh) : nh_(nh) {}
+  template <typename T>
+  T read(const std::string& name, const T& default_value) const {
+    return carolo_params::read(nh_, name, default_value);
   }
-  return fp;
-}
+  bool has(const std::string& name) const { return nh_.hasParam(name); }
+  std::string prefix() const { return nh_.getNamespace(); }
+  std::vector<Eigen::Vector2d> readPoints(const std::string& name) const {
+    std::vector<Eigen::Vector2d> points;
+    XmlRpc::XmlRpcValue list;
+    if (!nh_.getParam(name, list)) return points;
+    const std::string full = nh_.resolveName(name);
+    if (list.getType() != XmlRpc::XmlRpcValue::TypeArray)
+      throw carolo_params::ParameterError("parameter '" + full + "' must be a list of [x, y]");
+    auto number = [](XmlRpc::XmlRpcValue& v, double& out) {
+      if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+        out = static_cast<int>(v);
+        return true;
+      }
+      if (v.getType() != XmlRpc::XmlRpcValue::TypeDouble) return false;
+      out = static_cast<double>(v);
+      return true;
+    };
+    for (int i = 0; i < list.size(); ++i) {
+      double x, y;
+      if (list[i].getType() != XmlRpc::XmlRpcValue::TypeArray || list[i].size() != 2 || !number(list[i][0], x) ||
+          !number(list[i][1], y))
+        throw carolo_params::ParameterError("parameter '" + full + "[" + std::to_string(i) + "]' must be [x, y]");
+      points.emplace_back(x, y);
+    }
+    return points;
+  }
+
+ private:
+  ros::NodeHandle nh_;
+};
 
 }  // namespace
 
 TebConfig readTebConfig(const ros::NodeHandle& nh) {
-  TebConfig c;
-  nh.param("dt_ref", c.dt_ref, c.dt_ref);
-  nh.param("dt_hysteresis", c.dt_hysteresis, c.dt_hysteresis);
-  nh.param("min_samples", c.min_samples, c.min_samples);
-  nh.param("max_samples", c.max_samples, c.max_samples);
-  nh.param("max_global_plan_lookahead_dist", c.max_global_plan_lookahead_dist, c.max_global_plan_lookahead_dist);
-  nh.param("global_plan_viapoint_sep", c.global_plan_viapoint_sep, c.global_plan_viapoint_sep);
-  nh.param("global_plan_overwrite_orientation", c.global_plan_overwrite_orientation,
-           c.global_plan_overwrite_orientation);
-  nh.param("force_reinit_new_goal_dist", c.force_reinit_new_goal_dist, c.force_reinit_new_goal_dist);
-  nh.param("force_reinit_new_goal_angular", c.force_reinit_new_goal_angular, c.force_reinit_new_goal_angular);
-  nh.param("feasibility_check_no_poses", c.feasibility_check_no_poses, c.feasibility_check_no_poses);
-  nh.param("free_goal_vel", c.free_goal_vel, c.free_goal_vel);
-  nh.param("max_vel_x", c.max_vel_x, c.max_vel_x);
-  nh.param("max_vel_x_backwards", c.max_vel_x_backwards, c.max_vel_x_backwards);
-  nh.param("max_vel_theta", c.max_vel_theta, c.max_vel_theta);
-  nh.param("acc_lim_x", c.acc_lim_x, c.acc_lim_x);
-  nh.param("acc_lim_theta", c.acc_lim_theta, c.acc_lim_theta);
-  nh.param("min_turning_radius", c.min_turning_radius, c.min_turning_radius);
-  nh.param("wheelbase", c.wheelbase, c.wheelbase);
-  nh.param("cmd_angle_instead_rotvel", c.cmd_angle_instead_rotvel, c.cmd_angle_instead_rotvel);
-  c.footprint_model = readFootprint(nh);
-  nh.param("xy_goal_tolerance", c.xy_goal_tolerance, c.xy_goal_tolerance);
-  nh.param("yaw_goal_tolerance", c.yaw_goal_tolerance, c.yaw_goal_tolerance);
-  nh.param("min_obstacle_dist", c.min_obstacle_dist, c.min_obstacle_dist);
-  nh.param("inflation_dist", c.inflation_dist, c.inflation_dist);
-  nh.param("obstacle_cost_threshold", c.obstacle_cost_threshold, c.obstacle_cost_threshold);
-  nh.param("feasibility_obstacle_fraction", c.feasibility_obstacle_fraction, c.feasibility_obstacle_fraction);
-  nh.param("no_inner_iterations", c.no_inner_iterations, c.no_inner_iterations);
-  nh.param("no_outer_iterations", c.no_outer_iterations, c.no_outer_iterations);
-  nh.param("penalty_epsilon", c.penalty_epsilon, c.penalty_epsilon);
-  nh.param("weight_max_vel_x", c.weight_max_vel_x, c.weight_max_vel_x);
-  nh.param("weight_max_vel_theta", c.weight_max_vel_theta, c.weight_max_vel_theta);
-  nh.param("weight_acc_lim_x", c.weight_acc_lim_x, c.weight_acc_lim_x);
-  nh.param("weight_acc_lim_theta", c.weight_acc_lim_theta, c.weight_acc_lim_theta);
-  nh.param("weight_kinematics_nh", c.weight_kinematics_nh, c.weight_kinematics_nh);
-  nh.param("weight_kinematics_forward_drive", c.weight_kinematics_forward_drive, c.weight_kinematics_forward_drive);
-  nh.param("weight_kinematics_turning_radius", c.weight_kinematics_turning_radius, c.weight_kinematics_turning_radius);
-  nh.param("weight_optimaltime", c.weight_optimaltime, c.weight_optimaltime);
-  nh.param("weight_shortest_path", c.weight_shortest_path, c.weight_shortest_path);
-  nh.param("weight_obstacle", c.weight_obstacle, c.weight_obstacle);
-  nh.param("weight_inflation", c.weight_inflation, c.weight_inflation);
-  nh.param("weight_viapoint", c.weight_viapoint, c.weight_viapoint);
-  nh.param("weight_adapt_factor", c.weight_adapt_factor, c.weight_adapt_factor);
-  nh.param("max_extra_turn", c.max_extra_turn, c.max_extra_turn);
-  nh.param("feasibility_limit_tolerance", c.feasibility_limit_tolerance, c.feasibility_limit_tolerance);
-  nh.param("oscillation_recovery", c.oscillation_recovery, c.oscillation_recovery);
-  nh.param("oscillation_filter_duration", c.oscillation_filter_duration, c.oscillation_filter_duration);
-  nh.param("oscillation_omega_eps", c.oscillation_omega_eps, c.oscillation_omega_eps);
-  nh.param("oscillation_sign_changes", c.oscillation_sign_changes, c.oscillation_sign_changes);
-  nh.param("oscillation_recovery_min_duration", c.oscillation_recovery_min_duration,
-           c.oscillation_recovery_min_duration);
-  const std::string problem = c.validate();
-  if (!problem.empty()) throw std::invalid_argument(nh.getNamespace() + ": " + problem);
-  return c;
+  return readTebConfig(RosParams(nh));
 }
 
 void TebLocalPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, carolo_costmap::Costmap2DROS* costmap_ros) {
@@ -118,19 +76,15 @@ void TebLocalPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, carol
   tf_ = tf;
   costmap_ros_ = costmap_ros;
   ros::NodeHandle nh("~/" + name);
-  TebConfig config;
-  try {
-    config = readTebConfig(nh);
-  } catch (const std::invalid_argument& e) {
-    ROS_ERROR("%s; using teb's defaults instead", e.what());
-    config = TebConfig();
-  }
+  // A bad value throws carolo_params::ParameterError out of initialize: the navigator stops at
+  // start-up rather than drive with a configuration nobody wrote.
+  const TebConfig config = readTebConfig(nh);
+  // The navigator's controller period, for the acceleration limits of the command.
+  const double controller_frequency =
+      carolo_params::readInRange(ros::NodeHandle("~"), "controller_frequency", 5.0, 0.1, 1000.0);
+  control_period_ = 1.0 / controller_frequency;
+  const std::string odom_topic = carolo_params::read<std::string>(nh, "odom_topic", "odom");
   planner_ = std::make_unique<TebPlanner>(config);
-  double controller_frequency = 5.0;
-  ros::NodeHandle("~").param("controller_frequency", controller_frequency, controller_frequency);
-  control_period_ = controller_frequency > 0 ? 1.0 / controller_frequency : 0.2;
-  std::string odom_topic = "odom";
-  nh.param<std::string>("odom_topic", odom_topic, odom_topic);
   odom_sub_ = ros::NodeHandle().subscribe(odom_topic, 5, &TebLocalPlannerROS::odomCallback, this);
   local_plan_pub_ = nh.advertise<nav_msgs::Path>("local_plan", 1);
   ROS_INFO("%s: max_vel_x %.2f, max_vel_theta %.2f, acc_lim_x %.2f, lookahead %.2f m, odom from %s",

@@ -52,3 +52,16 @@ def test_several_objects_without_configurations_is_an_error(tmp_path: Path,
     with pytest.raises(SystemExit, match="printed 2 JSON objects, expected 1"):
         bench_util.run_cpp_bench("pkg", "bench_fake", "fake", "w", 2.0)
     assert not (tmp_path / "results" / "fake.json").exists()
+
+
+def test_process_cpu_seconds_matches_the_kernel_count_of_this_process() -> None:
+    import os
+    import time
+
+    deadline = time.process_time() + 0.2
+    while time.process_time() < deadline:   # burn some CPU so the figure is not ~0
+        pass
+    t = os.times()
+    measured = bench_util.process_cpu_seconds(os.getpid())
+    assert abs(measured - (t.user + t.system)) < 0.05
+    assert bench_util.process_cpu_seconds(2**22 + 12345) == 0.0   # no such process

@@ -6,6 +6,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include <carolo_costmap/cost_values.h>
+#include <carolo_params/params.h>
 
 #include "dynamic_cost_layer/cloud_validation.h"
 
@@ -17,18 +18,11 @@ constexpr double kWarningPeriod = 5.0;
 
 void DynamicCostLayer::onInitialize() {
   private_nh_ = std::make_unique<ros::NodeHandle>("~/" + name_);
-  private_nh_->param("enabled", enabled_, true);
-  private_nh_->param("point_topic", point_topic_, std::string("points"));
-  private_nh_->param("transform_tolerance", transform_tolerance_, 0.3);
-  if (point_topic_.empty()) {
-    ROS_WARN("dynamic_cost_layer %s: empty point_topic, using 'points'", name_.c_str());
-    point_topic_ = "points";
-  }
-  if (!(transform_tolerance_ >= 0.0 && transform_tolerance_ <= 10.0)) {
-    ROS_WARN("dynamic_cost_layer %s: transform_tolerance %.3f outside [0, 10] s, using 0.3", name_.c_str(),
-             transform_tolerance_);
-    transform_tolerance_ = 0.3;
-  }
+  enabled_ = carolo_params::read(*private_nh_, "enabled", true);
+  point_topic_ = carolo_params::read<std::string>(*private_nh_, "point_topic", "points");
+  transform_tolerance_ = carolo_params::readInRange(*private_nh_, "transform_tolerance", 0.3, 0.0, 10.0);
+  if (point_topic_.empty())
+    throw carolo_params::ParameterError("parameter '" + private_nh_->resolveName("point_topic") + "' is empty");
   default_value_ = carolo_costmap::NO_INFORMATION;
   current_ = true;
   matchSize();

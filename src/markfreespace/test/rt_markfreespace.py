@@ -9,9 +9,11 @@ import math
 import threading
 import time
 import unittest
+from pathlib import Path
 
 import dynamic_reconfigure.client
 import numpy as np
+import rospkg
 import rospy
 import rostest
 import tf2_ros
@@ -20,12 +22,15 @@ from rosgraph_msgs.msg import Log
 from sensor_msgs import point_cloud2
 from sensor_msgs.msg import LaserScan, PointCloud, PointCloud2
 
+from carolo_course.config import load_robot_config
 from carolo_msgs.msg import Road, RoadLine
 
-LIDAR_X, LIDAR_Z = 0.175, 0.136
+ROBOT = load_robot_config(Path(rospkg.RosPack().get_path("carolo_description")) / "config" / "arlobot.yaml")
+# hokuyo_link in base_footprint as the URDF chains it (base_link at base_z, no rotation)
+LIDAR_X, LIDAR_Z = ROBOT.geometry.lidar_x, ROBOT.geometry.base_z + ROBOT.geometry.lidar_z
 BOX_X, BOX_HALF_WIDTH = 1.2, 0.1  # face of a box in base_footprint, on the right-lane centre
-BEAMS, ANGLE_MIN = 683, -2.0944
-INCREMENT = 2 * 2.0944 / (BEAMS - 1)
+BEAMS, ANGLE_MIN = ROBOT.lidar.samples, ROBOT.lidar.angle_min
+INCREMENT = (ROBOT.lidar.angle_max - ROBOT.lidar.angle_min) / (BEAMS - 1)
 X_MIN, X_MAX, STEP = 0.2, 2.0, 0.05
 OFFSETS = {"lineLeft": 1.35, "lineMiddle": 0.45, "lineRight": -0.45}
 
@@ -58,8 +63,8 @@ def scan_msg(ranges: list[float]) -> LaserScan:
     msg = LaserScan()
     msg.header.stamp = rospy.Time.now()
     msg.header.frame_id = "hokuyo_link"
-    msg.angle_min, msg.angle_max, msg.angle_increment = ANGLE_MIN, -ANGLE_MIN, INCREMENT
-    msg.range_min, msg.range_max = 0.09, 4.0
+    msg.angle_min, msg.angle_max, msg.angle_increment = ANGLE_MIN, ROBOT.lidar.angle_max, INCREMENT
+    msg.range_min, msg.range_max = ROBOT.lidar.range_min, ROBOT.lidar.range_max
     msg.ranges = ranges
     return msg
 
@@ -214,6 +219,15 @@ class MarkFreeSpaceTest(unittest.TestCase):
         costs = last.channels[1].values
         left = np.array([[p.x, p.y] for p, v in zip(last.points, costs, strict=True) if 0 < v < 200])
         np.testing.assert_allclose(np.sort(left[:, 0]), [0.5, 1.0, 1.5, 2.0], atol=1e-4)
+
+        # A request inside the .cfg's ranges but with MinCost above MaxCost: rejected, the old values stay.
+        answer = client.update_configuration({"MaxCost": 30, "MinCost": 60})
+        self.assertEqual((answer["MaxCost"], answer["MinCost"], answer["InflPointDistance"]), (150, 20, 0.5))
+        self.assertTrue(self.feed_until(self.node_warned("reconfigure rejected: parameter 'MinCost'"), None, ranges))
+        self.points.clear()
+        self.assertTrue(self.feed_until(four_left_points, road_msg(), ranges), "old values not kept")
+        left_costs = [v for v in self.points.last().channels[1].values if 0 < v < 200]
+        self.assertEqual(set(left_costs), {150.0})
 
 
 if __name__ == "__main__":

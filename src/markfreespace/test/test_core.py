@@ -169,18 +169,15 @@ def test_transform_points_applies_rotation_and_translation() -> None:
     yaw = 0.3
     matrix = np.eye(4)
     matrix[:2, :2] = [[math.cos(yaw), -math.sin(yaw)], [math.sin(yaw), math.cos(yaw)]]
-    matrix[:3, 3] = (0.175, 0.0, 0.136)
+    matrix[:3, 3] = (0.4, -0.1, 0.2)
     out = core.transform_points(np.array([[1.0, 0.0], [0.0, 2.0]]), matrix)
-    np.testing.assert_allclose(out, [[0.175 + math.cos(yaw), math.sin(yaw), 0.136],
-                                     [0.175 - 2 * math.sin(yaw), 2 * math.cos(yaw), 0.136]])
+    np.testing.assert_allclose(out, [[0.4 + math.cos(yaw), -0.1 + math.sin(yaw), 0.2],
+                                     [0.4 - 2 * math.sin(yaw), -0.1 + 2 * math.cos(yaw), 0.2]])
 
 
-def test_normalize_params_keeps_min_cost_below_max_cost() -> None:
-    params, warnings = core.normalize_params(core.Params(MaxCost=40, MinCost=60))
-    assert params.MinCost == 40
-    assert any("above MaxCost" in w for w in warnings)
-    assert any("neutral cost 50" in w for w in core.normalize_params(core.Params(MinCost=50))[1])
-    assert core.normalize_params(core.Params())[1] == []
+def test_cost_warnings_name_a_min_cost_at_the_neutral_cost() -> None:
+    assert any("neutral cost 50" in w for w in core.cost_warnings(core.Params(MinCost=50)))
+    assert core.cost_warnings(core.Params(MinCost=49)) == []
 
 
 def _rim(discs: core.Discs, mask: np.ndarray, n: int = 720) -> np.ndarray:

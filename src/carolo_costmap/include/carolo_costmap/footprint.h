@@ -29,7 +29,10 @@ std::vector<geometry_msgs::Point> toPointVector(const geometry_msgs::Polygon& po
 void transformFootprint(double x, double y, double theta, const std::vector<geometry_msgs::Point>& footprint_spec,
                         std::vector<geometry_msgs::Point>& oriented_footprint);
 
-/** Moves every vertex away from the origin by padding along both axes (as costmap_2d does). */
+/**
+ * Moves every vertex away from the origin by padding along each axis with the sign of its coordinate;
+ * a coordinate that is 0 stays 0 (costmap_2d's padFootprint), so vertices on an axis stay on it.
+ */
 void padFootprint(std::vector<geometry_msgs::Point>& footprint, double padding);
 
 /** A 16-gon approximating a circle of the given radius (a round robot). */

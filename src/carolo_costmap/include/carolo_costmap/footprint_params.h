@@ -18,10 +18,25 @@ namespace carolo_costmap {
 std::vector<geometry_msgs::Point> makeFootprintFromXMLRPC(XmlRpc::XmlRpcValue& footprint_xmlrpc,
                                                           const std::string& full_param_name);
 
+/** costmap_2d's robot_radius default, used when neither footprint nor robot_radius is set anywhere. */
+constexpr double kDefaultRobotRadius = 0.46;
+
+/** The unpadded footprint read from the parameters, and where it came from. */
+struct FootprintFromParams {
+  std::vector<geometry_msgs::Point> points;
+  std::string parameter;  // full name of the parameter used; empty when the default radius is used
+  std::string warning;    // set when neither parameter was found: names both and the default used
+};
+
 /**
- * The unpadded footprint from nh's "footprint" (list or string; an empty list or "[]" means use
- * the radius) or else "robot_radius" (default 0.46, as costmap_2d). Throws FootprintError or ParameterError.
+ * The unpadded footprint as costmap_2d finds it: "footprint" looked up with searchParam (nh's
+ * namespace, then its parents), a list of [x, y] or a string; "" or "[]" mean use the radius. Else
+ * "robot_radius", looked up the same way (0..100 m), as a 16-gon. Else kDefaultRobotRadius with a
+ * warning. Throws FootprintError or carolo_params::ParameterError naming the parameter found.
  */
+FootprintFromParams readFootprintParams(const ros::NodeHandle& nh);
+
+/** readFootprintParams' points; its warning, if any, is logged with ROS_WARN. */
 std::vector<geometry_msgs::Point> makeFootprintFromParams(const ros::NodeHandle& nh);
 }  // namespace carolo_costmap
 

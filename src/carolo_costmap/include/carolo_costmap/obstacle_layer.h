@@ -78,6 +78,10 @@ class ObstacleLayer : public CostmapLayer {
   std::vector<Observation> static_clearing_observations_;
 
  private:
+  /** Subscribes to topic through a tf2 message filter into the global frame; drops are warned about. */
+  template <typename Message>
+  void subscribeSource(ros::NodeHandle& g_nh, const std::string& topic,
+                       const std::function<void(const boost::shared_ptr<const Message>&)>& callback);
   void warnDropped(const std::string& topic, const std::string& what) const;
 };
 }  // namespace carolo_costmap

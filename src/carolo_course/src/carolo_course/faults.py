@@ -4,9 +4,20 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import Any
 
 # camera: black frames at the full rate (a covered lens); the others: no messages at all
 SENSORS = ("camera", "lidar", "imu", "encoder")
+
+# one item of a scenario's `faults:` list
+FAULT_SCHEMA: dict[str, Any] = {
+    "type": "object", "additionalProperties": False, "required": ["sensor", "start"],
+    "properties": {
+        "sensor": {"enum": list(SENSORS)},
+        "start": {"type": "number", "description": "s of sim time"},
+        "duration": {"type": "number", "exclusiveMinimum": 0, "description": "s; without it: for good"},
+    },
+}
 
 
 @dataclass(frozen=True)

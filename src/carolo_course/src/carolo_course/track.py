@@ -13,8 +13,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
-from carolo_course.faults import SENSORS, Fault
+from carolo_course.faults import FAULT_SCHEMA, Fault
+from carolo_course.schema import Schema, SchemaError, read_yaml, validate, with_defaults
 
 PKG_DIR = Path(__file__).resolve().parents[2]
 TRACK_DIR = PKG_DIR / "tracks"
@@ -23,13 +23,61 @@ SCENARIO_DIR = PKG_DIR / "scenarios"
 CLOSURE_POS_TOL = 0.01  # m
 CLOSURE_YAW_TOL = math.radians(0.5)
 
-TRACK_FIELDS = {"name", "lane_width", "marking_width", "middle_dash", "closed", "segments"}
-SCENARIO_FIELDS = {"track", "robot", "obstacles", "name", "description", "faults"}
-OBSTACLE_FIELDS = {"s", "lane", "length", "width", "height", "offset"}
 LANES = {"right": -1.0, "left": 1.0}
 
+# -- the YAML contract (README.md shows it with examples) -----------------------------------------
+NUMBER: Schema = {"type": "number"}
+POSITIVE: Schema = {"type": "number", "exclusiveMinimum": 0}
+LANE: Schema = {"enum": list(LANES), "default": "right"}
+SEGMENT_SCHEMA: Schema = {
+    "description": "one piece of centre line: {straight: length} or {arc: {radius, angle}}",
+    "type": "object", "minProperties": 1, "maxProperties": 1, "additionalProperties": False,
+    "properties": {
+        "straight": {**POSITIVE, "description": "m"},
+        "arc": {"type": "object", "additionalProperties": False, "required": ["radius", "angle"],
+                "properties": {"radius": {**POSITIVE, "description": "m, of the centre line"},
+                               "angle": {"type": "number", "not": {"const": 0}, "description": "deg, + = left"}}},
+    },
+}
+TRACK_SCHEMA: Schema = {
+    "type": "object", "additionalProperties": False, "required": ["lane_width", "segments"],
+    "properties": {
+        "name": {"type": "string", "description": "defaults to the file name"},
+        "lane_width": {**POSITIVE, "description": "m between the centre lines of neighbouring markings"},
+        "marking_width": {**POSITIVE, "default": 0.05},
+        "middle_dash": {"type": "array", "items": POSITIVE, "minItems": 2, "maxItems": 2, "default": [0.4, 0.4],
+                        "description": "[dash, gap] in m"},
+        "closed": {"type": "boolean", "default": True},
+        "segments": {"type": "array", "minItems": 1, "items": SEGMENT_SCHEMA},
+    },
+}
+OBSTACLE_SCHEMA: Schema = {
+    "type": "object", "additionalProperties": False, "required": ["s"],
+    "properties": {
+        "s": {**NUMBER, "description": "m of arc length of its centre"}, "lane": LANE,
+        "length": {**POSITIVE, "default": 0.4}, "width": {**POSITIVE, "default": 0.3},
+        "height": {**POSITIVE, "default": 0.3},
+        "offset": {**NUMBER, "default": 0.0, "description": "m to the left of the lane centre"},
+    },
+}
+ROBOT_START_SCHEMA: Schema = {
+    "type": ["object", "null"], "additionalProperties": False,
+    "properties": {"s": {**NUMBER, "default": 0.0}, "lane": LANE, "offset": {**NUMBER, "default": 0.0}},
+}
+SCENARIO_SCHEMA: Schema = {
+    "type": "object", "additionalProperties": False, "required": ["track"],
+    "properties": {
+        "name": {"type": "string", "description": "defaults to the file name"},
+        "description": {"type": "string"},
+        "track": {"type": "string", "description": "a shipped track name or a file relative to the scenario"},
+        "robot": ROBOT_START_SCHEMA,
+        "obstacles": {"type": ["array", "null"], "items": OBSTACLE_SCHEMA},
+        "faults": {"type": ["array", "null"], "items": FAULT_SCHEMA},
+    },
+}
 
-class CourseError(ValueError):
+
+class CourseError(SchemaError):
     """A track or scenario file is malformed; the message names the file and field."""
 
 
@@ -223,21 +271,8 @@ def _err(src: str, fld: str, msg: str) -> CourseError:
     return CourseError(f"{src}: field '{fld}': {msg}")
 
 
-def _number(src: str, fld: str, value: Any, positive: bool = True) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise _err(src, fld, f"expected a number, got {value!r}")
-    if positive and value <= 0:
-        raise _err(src, fld, f"must be > 0, got {value}")
-    return float(value)
-
-
 def _read_yaml(path: Path) -> dict:
-    try:
-        data = yaml.safe_load(path.read_text())
-    except FileNotFoundError as e:
-        raise CourseError(f"{path}: file not found") from e
-    except yaml.YAMLError as e:
-        raise CourseError(f"{path}: malformed YAML: {e}") from e
+    data = read_yaml(path, CourseError)
     if not isinstance(data, dict):
         raise CourseError(f"{path}: expected a mapping at the top level")
     return data
@@ -254,59 +289,43 @@ def _resolve(name_or_path: str, directory: Path) -> Path:
     return candidate
 
 
-def parse_track(data: dict, src: str) -> Track:
-    unknown = set(data) - TRACK_FIELDS
-    if unknown:
-        raise _err(src, sorted(unknown)[0], f"unknown field (known: {', '.join(sorted(TRACK_FIELDS))})")
-    for req in ("lane_width", "segments"):
-        if req not in data:
-            raise _err(src, req, "missing")
-    lane_width = _number(src, "lane_width", data["lane_width"])
-    marking_width = _number(src, "marking_width", data.get("marking_width", 0.05))
-    dash = data.get("middle_dash", [0.4, 0.4])
-    if not isinstance(dash, list) or len(dash) != 2:
-        raise _err(src, "middle_dash", f"expected [dash, gap], got {dash!r}")
-    dash_t = (_number(src, "middle_dash[0]", dash[0]), _number(src, "middle_dash[1]", dash[1]))
-    closed = data.get("closed", True)
-    if not isinstance(closed, bool):
-        raise _err(src, "closed", f"expected true/false, got {closed!r}")
-    raw = data["segments"]
-    if not isinstance(raw, list) or not raw:
-        raise _err(src, "segments", "expected a non-empty list")
+def _segment(item: dict[str, Any], where: str, src: str, lane_width: float) -> tuple[float, float]:
+    """Length and curvature of a validated segment; an arc needs room for its inner lane."""
+    if "straight" in item:
+        return float(item["straight"]), 0.0
+    radius, angle = float(item["arc"]["radius"]), float(item["arc"]["angle"])
+    if radius <= lane_width:
+        raise _err(src, f"{where}.arc.radius",
+                   f"{radius} m leaves no room for the inner lane (lane_width {lane_width} m)")
+    return radius * math.radians(abs(angle)), math.copysign(1.0 / radius, angle)
+
+
+def _check_closure(src: str, end: tuple[float, float, float]) -> None:
+    x, y, yaw = end
+    gap = math.hypot(x, y)
+    dyaw = abs(math.remainder(yaw, 2 * math.pi))
+    if gap > CLOSURE_POS_TOL or dyaw > CLOSURE_YAW_TOL:
+        raise _err(src, "closed", f"the course does not close: end pose misses the start by {gap:.3f} m "
+                   f"and {math.degrees(dyaw):.2f}° (end at x={x:.3f}, y={y:.3f}, "
+                   f"yaw={math.degrees(yaw):.2f}°)")
+
+
+def parse_track(data: Any, src: str) -> Track:
+    validate(data, TRACK_SCHEMA, src, CourseError)
+    d = with_defaults(data, TRACK_SCHEMA)
+    lane_width = float(d["lane_width"])
     segments: list[Segment] = []
     x = y = yaw = s = 0.0
-    for i, item in enumerate(raw):
-        where = f"segments[{i}]"
-        if not isinstance(item, dict) or len(item) != 1:
-            raise _err(src, where, f"expected one of {{straight: L}} or {{arc: {{radius, angle}}}}, got {item!r}")
-        kind, val = next(iter(item.items()))
-        if kind == "straight":
-            length, k = _number(src, f"{where}.straight", val), 0.0
-        elif kind == "arc":
-            if not isinstance(val, dict) or set(val) != {"radius", "angle"}:
-                raise _err(src, f"{where}.arc", f"expected {{radius, angle}}, got {val!r}")
-            radius = _number(src, f"{where}.arc.radius", val["radius"])
-            angle = _number(src, f"{where}.arc.angle", val["angle"], positive=False)
-            if angle == 0:
-                raise _err(src, f"{where}.arc.angle", "must not be 0")
-            if radius <= lane_width:
-                raise _err(src, f"{where}.arc.radius",
-                           f"{radius} m leaves no room for the inner lane (lane_width {lane_width} m)")
-            length, k = radius * math.radians(abs(angle)), math.copysign(1.0 / radius, angle)
-        else:
-            raise _err(src, where, f"unknown segment type '{kind}' (straight, arc)")
+    for i, item in enumerate(d["segments"]):
+        length, k = _segment(item, f"segments[{i}]", src, lane_width)
         seg = Segment(s, length, k, x, y, yaw)
         segments.append(seg)
         x, y, yaw = seg.end
         s += length
-    if closed:
-        gap = math.hypot(x, y)
-        dyaw = abs(math.remainder(yaw, 2 * math.pi))
-        if gap > CLOSURE_POS_TOL or dyaw > CLOSURE_YAW_TOL:
-            raise _err(src, "closed", f"the course does not close: end pose misses the start by {gap:.3f} m "
-                       f"and {math.degrees(dyaw):.2f}° (end at x={x:.3f}, y={y:.3f}, "
-                       f"yaw={math.degrees(yaw):.2f}°)")
-    return Track(str(data.get("name", Path(src).stem)), lane_width, marking_width, dash_t, closed,
+    if d["closed"]:
+        _check_closure(src, (x, y, yaw))
+    dash, gap = (float(v) for v in d["middle_dash"])
+    return Track(d.get("name", Path(src).stem), lane_width, float(d["marking_width"]), (dash, gap), d["closed"],
                  segments, src)
 
 
@@ -315,69 +334,29 @@ def load_track(name_or_path: str) -> Track:
     return parse_track(_read_yaml(path), str(path))
 
 
-def parse_scenario(data: dict, src: str, base_dir: Path) -> Scenario:
-    unknown = set(data) - SCENARIO_FIELDS
-    if unknown:
-        raise _err(src, sorted(unknown)[0], f"unknown field (known: {', '.join(sorted(SCENARIO_FIELDS))})")
-    if "track" not in data:
-        raise _err(src, "track", "missing")
-    track_ref = str(data["track"])
+def _obstacle(item: dict[str, Any], track: Track) -> Obstacle:
+    o = with_defaults(item, OBSTACLE_SCHEMA)
+    ob = Obstacle(s=float(o["s"]), lane=o["lane"], length=float(o["length"]), width=float(o["width"]),
+                  height=float(o["height"]), offset=float(o["offset"]))
+    x, y, yaw = track.pose_at(ob.s, track.lane_offset(ob.lane) + ob.offset)
+    ob.x, ob.y, ob.yaw = float(x[0]), float(y[0]), float(yaw[0])
+    return ob
+
+
+def _fault(item: dict[str, Any]) -> Fault:
+    return Fault(item["sensor"], float(item["start"]), float(item.get("duration", math.inf)))
+
+
+def parse_scenario(data: Any, src: str, base_dir: Path) -> Scenario:
+    validate(data, SCENARIO_SCHEMA, src, CourseError)
+    track_ref = data["track"]
     rel = base_dir / track_ref
     track = load_track(str(rel) if rel.suffix in (".yaml", ".yml") and rel.exists() else track_ref)
-    robot = data.get("robot", {}) or {}
-    if not isinstance(robot, dict) or set(robot) - {"s", "lane", "offset"}:
-        raise _err(src, "robot", f"expected {{s, lane, offset}}, got {robot!r}")
-    lane = robot.get("lane", "right")
-    if lane not in LANES:
-        raise _err(src, "robot.lane", f"expected right|left, got {lane!r}")
-    robot_s = _number(src, "robot.s", robot.get("s", 0.0), positive=False)
-    robot_off = _number(src, "robot.offset", robot.get("offset", 0.0), positive=False)
-    obstacles: list[Obstacle] = []
-    for i, ob in enumerate(data.get("obstacles", []) or []):
-        where = f"obstacles[{i}]"
-        if not isinstance(ob, dict):
-            raise _err(src, where, f"expected a mapping, got {ob!r}")
-        unknown = set(ob) - OBSTACLE_FIELDS
-        if unknown:
-            raise _err(src, f"{where}.{sorted(unknown)[0]}", "unknown field")
-        if "s" not in ob:
-            raise _err(src, f"{where}.s", "missing")
-        olane = ob.get("lane", "right")
-        if olane not in LANES:
-            raise _err(src, f"{where}.lane", f"expected right|left, got {olane!r}")
-        o = Obstacle(
-            s=_number(src, f"{where}.s", ob["s"], positive=False), lane=olane,
-            length=_number(src, f"{where}.length", ob.get("length", 0.4)),
-            width=_number(src, f"{where}.width", ob.get("width", 0.3)),
-            height=_number(src, f"{where}.height", ob.get("height", 0.3)),
-            offset=_number(src, f"{where}.offset", ob.get("offset", 0.0), positive=False),
-        )
-        x, y, yaw = track.pose_at(o.s, track.lane_offset(o.lane) + o.offset)
-        o.x, o.y, o.yaw = float(x[0]), float(y[0]), float(yaw[0])
-        obstacles.append(o)
-    faults = _parse_faults(src, data.get("faults", []) or [])
-    return Scenario(str(data.get("name", Path(src).stem)), track, robot_s, lane, robot_off, obstacles, src, faults)
-
-
-def _parse_faults(src: str, items: Any) -> list[Fault]:
-    if not isinstance(items, list):
-        raise _err(src, "faults", f"expected a list, got {items!r}")
-    out = []
-    for i, f in enumerate(items):
-        where = f"faults[{i}]"
-        if not isinstance(f, dict):
-            raise _err(src, where, f"expected a mapping, got {f!r}")
-        unknown = set(f) - {"sensor", "start", "duration"}
-        if unknown:
-            raise _err(src, f"{where}.{sorted(unknown)[0]}", "unknown field (known: duration, sensor, start)")
-        if f.get("sensor") not in SENSORS:
-            raise _err(src, f"{where}.sensor", f"expected one of {', '.join(SENSORS)}, got {f.get('sensor')!r}")
-        if "start" not in f:
-            raise _err(src, f"{where}.start", "missing")
-        start = _number(src, f"{where}.start", f["start"], positive=False)
-        duration = _number(src, f"{where}.duration", f["duration"]) if "duration" in f else math.inf
-        out.append(Fault(f["sensor"], start, duration))
-    return out
+    robot = with_defaults(data.get("robot"), ROBOT_START_SCHEMA)
+    obstacles = [_obstacle(item, track) for item in data.get("obstacles") or []]
+    faults = [_fault(item) for item in data.get("faults") or []]
+    return Scenario(data.get("name", Path(src).stem), track, float(robot["s"]), robot["lane"],
+                    float(robot["offset"]), obstacles, src, faults)
 
 
 def load_scenario(name_or_path: str) -> Scenario:

@@ -15,8 +15,21 @@ struct ShadowFilterParams {
   bool remove_shadow_start_point = false;  // also remove the point the shadow starts at
 };
 
-// Brings parameters into their ranges; returns one message per corrected parameter.
-std::vector<std::string> clampParams(ShadowFilterParams& params);
+/** The closed interval a parameter must lie in. */
+template <typename T>
+struct ParamRange {
+  T low;
+  T high;
+};
+// Outside these the angle rule is meaningless (min_angle above 90 deg or max_angle below 90 deg would
+// call every point a shadow) or the loops would run over more beams than a scan has.
+constexpr ParamRange<double> kMinAngleRange{0.0, 90.0};
+constexpr ParamRange<double> kMaxAngleRange{90.0, 180.0};
+constexpr ParamRange<int> kNeighborsRange{0, 1000};
+constexpr ParamRange<int> kWindowRange{0, 1000};
+
+/** Throws std::invalid_argument naming the first parameter outside its range (NaN never passes). */
+void validateParams(const ShadowFilterParams& params);
 
 /**
  * For each beam i and each neighbour j within `window` beams, the angle at point i between the
@@ -31,6 +44,7 @@ std::vector<std::string> clampParams(ShadowFilterParams& params);
  */
 class ShadowFilter {
  public:
+  /** Throws std::invalid_argument if a parameter is outside its range (validateParams). */
   explicit ShadowFilter(const ShadowFilterParams& params);
 
   const ShadowFilterParams& params() const { return params_; }

@@ -1,6 +1,7 @@
 // move_base's shape: a MoveBase action server driving a global planner and a local planner plugin
-// over a global and a local costmap, with planner/controller loops, patience timers and recovery
-// behaviours. Without a valid command it brakes within the acceleration limits.
+// over a global and a local costmap. The decisions (when to plan, patience, recoveries, braking) are
+// Navigator's (navigator.h); this node is the ROS glue: parameters, plugins, topics, the action
+// server, the planner thread and the controller loop.
 #pragma once
 
 #include <atomic>
@@ -21,7 +22,7 @@
 #include "carolo_nav_core/base_global_planner.h"
 #include "carolo_nav_core/base_local_planner.h"
 #include "carolo_nav_core/recovery_behavior.h"
-#include "carolo_navigation/velocity_limiter.h"
+#include "carolo_navigation/navigator.h"
 
 namespace carolo_costmap {
 class Costmap2DROS;
@@ -29,27 +30,48 @@ class Costmap2DROS;
 
 namespace carolo_navigation {
 
+// The navigator's parameters (~), read and checked by readNavigatorParameters.
+struct NavigatorParameters {
+  std::string global_planner;
+  std::string local_planner;
+  NavigatorConfig config;  // recovery_behavior_count is filled in once the behaviours are loaded
+  std::vector<std::pair<std::string, std::string>> recovery_behaviors;  // {name, type}, in order
+};
+
+// Reads the navigator's parameters from pnh; throws carolo_params::ParameterError naming the
+// parameter for a value of the wrong type or outside its range.
+NavigatorParameters readNavigatorParameters(const ros::NodeHandle& pnh);
+
 class MoveBase {
  public:
   explicit MoveBase(tf2_ros::Buffer& tf);
   ~MoveBase();
 
  private:
-  enum class State { kPlanning, kControlling, kClearing };
-  enum class Trigger { kPlanning, kControlling };
+  // The local planner plugin as Navigator's LocalController (called with mutex_ held).
+  class ControllerAdapter : public LocalController {
+   public:
+    explicit ControllerAdapter(MoveBase& owner) : owner_(owner) {}
+    bool setPlan() override;
+    bool isGoalReached() override;
+    bool computeVelocityCommands(Twist2D& cmd) override;
+    void reset() override;
+
+   private:
+    MoveBase& owner_;
+  };
 
   void executeCb(const move_base_msgs::MoveBaseGoalConstPtr& goal);
   void simpleGoalCb(const geometry_msgs::PoseStamped::ConstPtr& goal);
   void plannerThread();
   bool toGlobalFrame(const geometry_msgs::PoseStamped& in, geometry_msgs::PoseStamped& out, std::string& error);
-  // replacing: the goal preempts an active one (keep driving along the current plan meanwhile).
+  // Validates the goal and hands it to the navigator; replacing: it preempts the active goal.
   bool acceptGoal(const geometry_msgs::PoseStamped& target, bool replacing, std::string& error);
-  // One controller cycle; true when the goal is finished (succeeded or aborted).
-  bool executeCycle();
-  void publishBrake();
+  // One controller cycle (mutex_ not held); true when the goal's loop has ended.
+  bool runCycle();
+  void logNotes(const std::vector<NavigatorNote>& notes, bool local_current, bool global_current);
   void publishCommand(const Twist2D& cmd);
-  void loadRecoveryBehaviors(ros::NodeHandle& pnh);
-  void stopPlanner();
+  void loadRecoveryBehaviors(const std::vector<std::pair<std::string, std::string>>& entries);
 
   tf2_ros::Buffer& tf_;
   ros::NodeHandle nh_, pnh_;
@@ -64,34 +86,15 @@ class MoveBase {
   ros::Publisher cmd_pub_, goal_pub_;
   ros::Subscriber simple_goal_sub_;
 
-  // Parameters
-  double planner_frequency_ = 1.0, controller_frequency_ = 5.0;
-  double planner_patience_ = 5.0, controller_patience_ = 15.0;
-  bool recovery_behavior_enabled_ = true;
-  double acc_lim_x_ = 0.5, acc_lim_theta_ = 0.3;
-
-  // Shared with the planner thread (guarded by planner_mutex_).
-  std::mutex planner_mutex_;
+  ControllerAdapter controller_adapter_{*this};
+  // Guards navigator_, planner_goal_ and latest_plan_ between the action and the planner thread.
+  std::mutex mutex_;
   std::condition_variable planner_cv_;
-  bool run_planner_ = false;
-  bool new_goal_ = false;
-  bool plan_ready_ = false;
-  bool plan_failed_ = false;
+  std::unique_ptr<Navigator> navigator_;
   geometry_msgs::PoseStamped planner_goal_;
   std::vector<geometry_msgs::PoseStamped> latest_plan_;
-  ros::Time last_valid_plan_;
   std::atomic<bool> shutdown_{false};
   std::thread planner_thread_;
-
-  // Controller state (action thread only).
-  State state_ = State::kPlanning;
-  Trigger trigger_ = Trigger::kPlanning;
-  size_t recovery_index_ = 0;
-  ros::Time last_valid_control_;
-  Twist2D last_cmd_;
-  bool have_plan_ = false;
-  bool sensor_outage_ = false;  // a costmap was not current in the last cycle
-  std::string finish_message_;
 };
 
 }  // namespace carolo_navigation

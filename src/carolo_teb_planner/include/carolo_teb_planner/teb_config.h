@@ -1,4 +1,6 @@
-// Parameters of the TEB-style local planner; names and meaning follow teb_local_planner.
+// Parameters of the TEB-style local planner; names and meaning follow teb_local_planner. The member
+// initialisers are the documented defaults an unset parameter takes (README.md); the deployed values
+// are in carolo_bringup/config/navigation.yaml (TebLocalPlannerROS).
 #pragma once
 
 #include <string>
@@ -86,8 +88,10 @@ struct TebConfig {
   int oscillation_sign_changes = 3;                // sign flips within the window => oscillating
   double oscillation_recovery_min_duration = 2.0;  // s the damping stays on
 
-  // Empty when valid, else the first problem (parameter name and value).
-  std::string validate() const;
+  // Throws carolo_params::ParameterError for the first value outside its range or inconsistent with
+  // another (e.g. dt_hysteresis >= dt_ref); the message names `prefix`/<parameter>, the value and the
+  // allowed range. prefix is the namespace the values came from ("" for a configuration built in code).
+  void check(const std::string& prefix = "") const;
 };
 
 }  // namespace carolo_teb_planner

@@ -20,6 +20,7 @@ namespace carolo_teb_planner {
 class TebLocalPlannerROS : public carolo_nav_core::BaseLocalPlanner {
  public:
   TebLocalPlannerROS() = default;
+  // Throws carolo_params::ParameterError for a bad parameter below ~<name>/.
   void initialize(std::string name, tf2_ros::Buffer* tf, carolo_costmap::Costmap2DROS* costmap_ros) override;
   bool computeVelocityCommands(geometry_msgs::Twist& cmd_vel) override;
   bool isGoalReached() override;
@@ -51,7 +52,8 @@ class TebLocalPlannerROS : public carolo_nav_core::BaseLocalPlanner {
   std::vector<geometry_msgs::PoseStamped> local_plan_;
 };
 
-// Reads teb_local_planner's parameters below nh; throws std::invalid_argument naming a bad one.
+// Reads teb_local_planner's parameters below nh (read_teb_config.h); throws
+// carolo_params::ParameterError naming a bad one, its value and the allowed range.
 TebConfig readTebConfig(const ros::NodeHandle& nh);
 
 }  // namespace carolo_teb_planner

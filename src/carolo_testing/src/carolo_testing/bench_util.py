@@ -8,6 +8,8 @@ import subprocess
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+import psutil
+
 RESULTS = Path(os.environ.get("CAROLO_WS", Path(__file__).resolve().parents[4])) / "bench-results"
 
 
@@ -45,12 +47,12 @@ def workspace_root() -> Path:
 
 
 def process_cpu_seconds(pid: int) -> float:
-    """User + system CPU time of a process so far (from /proc), 0 once it has gone."""
+    """User + system CPU time of a process so far, 0 once it has gone."""
     try:
-        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
-    except OSError:
+        times = psutil.Process(pid).cpu_times()
+    except psutil.Error:
         return 0.0
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    return times.user + times.system
 
 
 def node_pid(name: str, caller: str = "/bench") -> int:

@@ -24,8 +24,9 @@ namespace dynamic_cost_layer {
  * Into the master grid its known cells are max-combined, its cleared cells overwrite with
  * FREE_SPACE (so put this layer first, before the obstacle and inflation layers).
  *
- * Parameters (~/<name>/): enabled (true), point_topic ("points"), transform_tolerance (0.3 s:
- * how long a cloud may wait for its transform), reset service ~/<name>/reset (std_srvs/Trigger).
+ * Parameters (~/<name>/): enabled (true), point_topic ("points", not empty), transform_tolerance
+ * (0.3 s, 0..10: how long a cloud may wait for its transform); a bad value throws
+ * carolo_params::ParameterError from initialize(). Reset service ~/<name>/reset (std_srvs/Trigger).
  */
 class DynamicCostLayer : public carolo_costmap::CostmapLayer {
  public:

@@ -253,14 +253,9 @@ def zones_inside_road(points: np.ndarray, right: Line, radius: float) -> np.ndar
     return points + normal * np.maximum(radius - lateral, 0.0)[:, None]
 
 
-def normalize_params(params: Params) -> tuple[Params, list[str]]:
-    """The parameters with MinCost lowered to MaxCost if above it (the dynamic layer drops discs
-    whose cost would grow outwards), and warnings about values that defeat the purpose."""
-    warnings = []
-    if params.MinCost > params.MaxCost:
-        warnings.append(
-            f"MinCost {params.MinCost:g} above MaxCost {params.MaxCost:g}: using MinCost {params.MaxCost:g}")
-        params = Params(**{**params.__dict__, "MinCost": params.MaxCost})
+def cost_warnings(params: Params) -> list[str]:
+    """Warnings about accepted values that defeat the purpose (the order MinCost <= MaxCost is a
+    hard constraint, checked by markfreespace.params)."""
     if params.MinCost >= 50:
-        warnings.append(f"MinCost {params.MinCost:g} is not below the planner's neutral cost 50")
-    return params, warnings
+        return [f"MinCost {params.MinCost:g} is not below the planner's neutral cost 50"]
+    return []

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import threading
+from typing import Any
 
 import numpy as np
 import rospy
@@ -11,23 +12,13 @@ from sensor_msgs.msg import LaserScan, PointCloud, PointCloud2
 from std_msgs.msg import Header
 
 from carolo_msgs.msg import Road as RoadMsg
-from markfreespace import core
+from carolo_params import ParameterError
+from carolo_params.ros import checked, exit_on_error, private_getter
+from markfreespace import core, params
 from markfreespace.cfg import MarkFreeSpaceConfig
 from markfreespace.ros_io import disc_cloud, road_from_msg, transform_matrix, xyz_cloud
 
 WARN_PERIOD = 5.0
-
-
-def _param(name: str, default: float, low: float, high: float) -> float:
-    value = rospy.get_param(name, default)
-    try:
-        value = float(value)
-    except (TypeError, ValueError):
-        value = float("nan")
-    if not low <= value <= high:
-        rospy.logwarn("markfreespace: %s=%s outside [%g, %g], using %g", name, value, low, high, default)
-        return default
-    return value
 
 
 class MarkFreeSpaceNode:
@@ -36,13 +27,13 @@ class MarkFreeSpaceNode:
     Each scan is paired with the latest road; the newer of the two is carried back to the older
     stamp through the fixed frame (odom), so all three outputs are in robot_frame at one time."""
 
-    def __init__(self) -> None:
-        self.robot_frame = rospy.get_param("~robot_frame", "base_footprint")
-        self.fixed_frame = rospy.get_param("~fixed_frame", "odom")
-        self.max_road_age = _param("~max_road_age", 0.5, 0.0, 10.0)
-        self.transform_timeout = _param("~transform_timeout", 0.1, 0.0, 2.0)
-        self.sample_step = _param("~sample_step", 0.05, 0.005, 1.0)
-        self.params = core.Params(sample_step=self.sample_step)
+    def __init__(self, settings: params.NodeSettings, cost_params: core.Params) -> None:
+        self.robot_frame = settings.robot_frame
+        self.fixed_frame = settings.fixed_frame
+        self.max_road_age = settings.max_road_age
+        self.transform_timeout = settings.transform_timeout
+        self.sample_step = settings.sample_step
+        self.params = cost_params
         self.lock = threading.Lock()
         self.road_msg: RoadMsg | None = None
         self.tf_buffer = tf2_ros.Buffer(rospy.Duration(10.0))
@@ -50,24 +41,19 @@ class MarkFreeSpaceNode:
         self.nav_pub = rospy.Publisher("NavPointData", PointCloud2, queue_size=2)
         self.slam_pub = rospy.Publisher("RoadPointCloud2", PointCloud2, queue_size=2)
         self.points_pub = rospy.Publisher("points", PointCloud, queue_size=2)
-        self.reconfigure = Server(MarkFreeSpaceConfig, self.on_reconfigure)
+        # a bad request (e.g. MinCost above MaxCost) is rejected and the old values stay
+        self.reconfigure = Server(MarkFreeSpaceConfig, checked(self.validate_reconfigure, self.apply_params))
         self.road_sub = rospy.Subscriber("roadDetection/road", RoadMsg, self.on_road, queue_size=2)
         self.scan_sub = rospy.Subscriber("scan_filtered", LaserScan, self.on_scan, queue_size=2)
 
-    def on_reconfigure(self, config, _level):
-        params = core.Params(
-            MaxCost=float(config.MaxCost), MinCost=float(config.MinCost), LeftInflation=config.LeftInflation,
-            RightRemoval=config.RightRemoval, ObstacleRemoval=config.ObstacleRemoval,
-            InflPointDistance=config.InflPointDistance, ClearPointDistance=config.ClearPointDistance,
-            OffRoadCost=float(config.OffRoadCost), OffRoadWidth=config.OffRoadWidth, sample_step=self.sample_step,
-        )
-        params, warnings = core.normalize_params(params)
-        for warning in warnings:
+    def validate_reconfigure(self, config: dict[str, Any]) -> core.Params:
+        return params.cost_params(config.get, MarkFreeSpaceConfig, self.sample_step)
+
+    def apply_params(self, cost_params: core.Params) -> None:
+        for warning in core.cost_warnings(cost_params):
             rospy.logwarn("markfreespace: %s", warning)
-        config.MinCost = int(round(params.MinCost))
         with self.lock:
-            self.params = params
-        return config
+            self.params = cost_params
 
     def on_road(self, msg: RoadMsg) -> None:
         with self.lock:
@@ -147,5 +133,9 @@ class MarkFreeSpaceNode:
 
 def main() -> None:
     rospy.init_node("markfreespace")
-    MarkFreeSpaceNode()
+    try:
+        settings, cost_params = params.startup(private_getter(), MarkFreeSpaceConfig)
+    except ParameterError as error:
+        exit_on_error(error)
+    MarkFreeSpaceNode(settings, cost_params)
     rospy.spin()

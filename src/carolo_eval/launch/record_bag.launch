@@ -3,7 +3,7 @@
   <arg name="bag"/>
   <arg name="scenario" default="default"/>
   <arg name="duration" default="8"/>
-  <include file="$(find carolo_bringup)/launch/sim.launch">
+  <include file="$(find carolo_sim)/launch/sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="real_time_factor" value="1.0"/>
     <arg name="duration" value="$(arg duration)"/>

@@ -1,0 +1,75 @@
+"""markfreespace's parameters through the workspace policy (carolo_params), without ROS.
+
+The node reads everything once at start-up (`startup`); a bad value raises ParameterError and the
+node stops. A dynamic_reconfigure request goes through the same checks (`reconfigure`): the .cfg's
+types and ranges (from the generated Config module, the one source of them) plus the constraint
+between parameters the .cfg cannot express (MinCost <= MaxCost).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import carolo_params
+from carolo_params import Getter, ParameterError
+
+from markfreespace import core
+
+
+@dataclass(frozen=True)
+class NodeSettings:
+    """Read once at start-up (not in the .cfg)."""
+
+    robot_frame: str = "base_footprint"
+    fixed_frame: str = "odom"
+    max_road_age: float = 0.5  # s
+    transform_timeout: float = 0.1  # s
+    sample_step: float = 0.05  # m
+
+
+def read_settings(get: Getter) -> NodeSettings:
+    d = NodeSettings()
+    return NodeSettings(
+        robot_frame=carolo_params.string(get, "robot_frame", d.robot_frame),
+        fixed_frame=carolo_params.string(get, "fixed_frame", d.fixed_frame),
+        max_road_age=carolo_params.number(get, "max_road_age", d.max_road_age, 0.0, 10.0),
+        transform_timeout=carolo_params.number(get, "transform_timeout", d.transform_timeout, 0.0, 2.0),
+        sample_step=carolo_params.number(get, "sample_step", d.sample_step, 0.005, 1.0),
+    )
+
+
+def cfg_values(get: Getter, cfg: Any) -> dict[str, Any]:
+    """Every parameter of the generated dynamic_reconfigure module `cfg` read with its .cfg type,
+    default and range (dynamic_reconfigure would clamp an out-of-range start value silently)."""
+    values: dict[str, Any] = {}
+    for name, kind in cfg.type.items():
+        default, low, high = cfg.defaults[name], cfg.min[name], cfg.max[name]
+        if kind == "int":
+            values[name] = carolo_params.integer(get, name, default, low, high)
+        elif kind == "double":
+            values[name] = carolo_params.number(get, name, default, low, high)
+        elif kind == "bool":
+            values[name] = carolo_params.boolean(get, name, default)
+        else:
+            values[name] = carolo_params.string(get, name, default)
+    return values
+
+
+def check_cost_order(params: core.Params) -> core.Params:
+    """The dynamic cost layer drops discs whose cost grows outwards: MinCost must not exceed MaxCost."""
+    if params.MinCost > params.MaxCost:
+        raise ParameterError(f"parameter 'MinCost' = {params.MinCost:g} is outside [0, MaxCost = "
+                             f"{params.MaxCost:g}]")
+    return params
+
+
+def cost_params(get: Getter, cfg: Any, sample_step: float) -> core.Params:
+    """The algorithm's parameters from the .cfg parameters (start-up or a reconfigure request)."""
+    values = {name: float(value) for name, value in cfg_values(get, cfg).items()}
+    return check_cost_order(core.Params(**values, sample_step=sample_step))
+
+
+def startup(get: Getter, cfg: Any) -> tuple[NodeSettings, core.Params]:
+    """All of the node's parameters, or ParameterError naming the first bad one."""
+    settings = read_settings(get)
+    return settings, cost_params(get, cfg, settings.sample_step)
