@@ -104,6 +104,10 @@ def test_the_workspace_has_packages(packages: dict[str, Package]) -> None:
     assert {"carolo_course", "carolo_testing", "carolo_params", "carolo_bringup", "carolo_sim"} <= set(packages)
 
 
+def shown(path: Path) -> str:
+    return str(path.relative_to(WS)) if path.is_relative_to(WS) else str(path)
+
+
 def undeclared(packages: dict[str, Package], known: set[str]) -> list[str]:
     problems = []
     for pkg in packages.values():
@@ -111,7 +115,7 @@ def undeclared(packages: dict[str, Package], known: set[str]) -> list[str]:
                                     (TEST_DIRS, pkg.run | pkg.test, "test_depend")):
             for f in files_of(pkg, dirs):
                 for used in sorted(uses_of(f) & known - allowed - {pkg.name}):
-                    problems.append(f"{f.relative_to(WS)} uses '{used}': not declared as {kind} "
+                    problems.append(f"{shown(f)} uses '{used}': not declared as {kind} "
                                     f"in src/{pkg.path.name}/package.xml")
     return problems
 

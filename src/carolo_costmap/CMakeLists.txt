@@ -67,12 +67,19 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/costmap_node.test)
   add_rostest(test/costmap_node_bad_params.test)
+  # A gtest that needs a ROS master (searchParam), run only by footprint_search.test; named rt_* so
+  # that the collector of the standalone test_* gtests (tests/test_gtests.py) leaves it out.
+  catkin_add_executable_with_gtest(rt_footprint_search test/rt_footprint_search.cpp EXCLUDE_FROM_ALL)
+  target_link_libraries(rt_footprint_search carolo_costmap carolo_costmap_layers ${catkin_LIBRARIES})
+  add_dependencies(tests rt_footprint_search)
+  add_rostest(test/footprint_search.test DEPENDENCIES rt_footprint_search)
 endif()
 
-install(TARGETS carolo_costmap carolo_costmap_layers costmap_node
+install(TARGETS carolo_costmap carolo_costmap_layers costmap_node bench_costmap_update
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES costmap_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS bench/bench_costmap.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -32,6 +32,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_shadow_filter carolo_filters_core gtest_main)
   find_package(rostest REQUIRED)
   add_rostest(test/shadow_filter_sim.test)
+  add_rostest(test/scan_shadow_filter_bad_params.test)
 endif()
 
 install(TARGETS carolo_filters_core scan_shadow_filter bench_shadow_filter
@@ -40,3 +41,4 @@ install(TARGETS carolo_filters_core scan_shadow_filter bench_shadow_filter
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS bench/bench_shadow_filter.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

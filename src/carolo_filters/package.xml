@@ -12,6 +12,7 @@
   <depend>sensor_msgs</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosbash</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>carolo_sim</test_depend>
   <test_depend>carolo_description</test_depend>

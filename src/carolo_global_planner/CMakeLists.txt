@@ -5,24 +5,26 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-find_package(catkin REQUIRED COMPONENTS carolo_nav_core carolo_costmap roscpp geometry_msgs nav_msgs
-  tf2 tf2_geometry_msgs)
+set(CATKIN_DEPS carolo_nav_core carolo_costmap carolo_params roscpp geometry_msgs nav_msgs tf2 tf2_geometry_msgs)
+find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
+# Debian's pluginlib is the ament-built one: a CMake target, not a catkin component.
 find_package(pluginlib REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES carolo_global_planner_core carolo_global_planner
-  CATKIN_DEPENDS carolo_nav_core carolo_costmap roscpp geometry_msgs nav_msgs tf2 tf2_geometry_msgs)
+  CATKIN_DEPENDS ${CATKIN_DEPS})
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-# The ROS-free core: A*/Dijkstra on a CostGridView.
+# The ROS-free core (carolo_params's header only): A*/Dijkstra on a CostGridView.
 add_library(carolo_global_planner_core src/grid_planner.cpp)
 target_compile_options(carolo_global_planner_core PRIVATE -Wall -Wextra)
 
-# The plugin: adapts carolo_costmap::Costmap2DROS to the core.
+# The plugin: adapts carolo_costmap::Costmap2DROS and the parameter server to the core.
 add_library(carolo_global_planner src/global_planner_ros.cpp)
 target_link_libraries(carolo_global_planner carolo_global_planner_core ${catkin_LIBRARIES} pluginlib::pluginlib)
 add_dependencies(carolo_global_planner ${catkin_EXPORTED_TARGETS})
 
+# The core on a grid from stdin, for test/test_grid_planner_scipy.py (a test tool, not a benchmark).
 add_executable(plan_grid_cli src/plan_grid_cli.cpp)
 target_link_libraries(plan_grid_cli carolo_global_planner_core)
 
@@ -36,4 +38,9 @@ install(FILES bgp_plugin.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_grid_planner test/test_grid_planner.cpp)
   target_link_libraries(test_grid_planner carolo_global_planner_core gtest_main)
+
+  # The plugin's initialize on a parameter server: a bad value stops it with the parameter's name.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_global_planner_params test/global_planner_params.test test/test_global_planner_params.cpp)
+  target_link_libraries(test_global_planner_params carolo_global_planner ${catkin_LIBRARIES})
 endif()

@@ -9,6 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>carolo_nav_core</depend>
   <depend>carolo_costmap</depend>
+  <depend>carolo_params</depend>
   <depend>roscpp</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
@@ -16,6 +17,11 @@
   <depend>tf2_geometry_msgs</depend>
   <depend>pluginlib</depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
+  <!-- test/test_grid_planner_scipy.py -->
+  <test_depend>python3-numpy</test_depend>
+  <test_depend>python3-scipy</test_depend>
+  <test_depend>python3-pytest</test_depend>
   <export>
     <carolo_nav_core plugin="${prefix}/bgp_plugin.xml"/>
   </export>

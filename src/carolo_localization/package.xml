@@ -13,7 +13,14 @@
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
-  <!-- The odometry tests also need carolo_sim and carolo_bringup at run time; not declared, as
-       carolo_bringup launches this package (a declared cycle would break catkin ordering). -->
+  <exec_depend>carolo_course</exec_depend>
+  <exec_depend>carolo_params</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-yaml</test_depend>
+  <test_depend>carolo_testing</test_depend>
+  <!-- The tests and the benchmark also load carolo_bringup/config/ekf.yaml (the deployed
+       configuration) by path; not declared: carolo_bringup depends on this package. The odometry
+       tests (simulator + oracle) are carolo_eval's. -->
 </package>

@@ -5,23 +5,34 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-find_package(catkin REQUIRED COMPONENTS carolo_nav_core carolo_costmap roscpp geometry_msgs nav_msgs
-  tf2 tf2_ros tf2_geometry_msgs)
+set(CATKIN_DEPS carolo_nav_core carolo_costmap carolo_params roscpp geometry_msgs nav_msgs tf2 tf2_ros
+  tf2_geometry_msgs)
+find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
+# Debian's pluginlib is the ament-built one: a CMake target, not a catkin component.
 find_package(pluginlib REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(Eigen3 REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES carolo_teb_planner_core carolo_teb_planner
-  CATKIN_DEPENDS carolo_nav_core carolo_costmap roscpp geometry_msgs nav_msgs tf2 tf2_ros tf2_geometry_msgs)
+  CATKIN_DEPENDS ${CATKIN_DEPS}
+  DEPENDS EIGEN3)
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 
-# The ROS-free core: band, ceres optimisation, feasibility check, command.
-add_library(carolo_teb_planner_core src/teb_config.cpp src/teb_planner.cpp)
+# The ROS-free core (carolo_params's header only): configuration and its YAML source, the band, the
+# ceres cost terms and optimisation, obstacles, the feasibility check, the planner tying them.
+add_library(carolo_teb_planner_core
+  src/teb_config.cpp
+  src/yaml_params.cpp
+  src/band.cpp
+  src/band_optimizer.cpp
+  src/obstacles.cpp
+  src/feasibility.cpp
+  src/teb_planner.cpp)
 target_link_libraries(carolo_teb_planner_core Ceres::ceres)
 target_compile_options(carolo_teb_planner_core PRIVATE -Wall -Wextra)
 
-# The plugin: adapts carolo_costmap::Costmap2DROS and the global plan to the core.
+# The plugin: adapts carolo_costmap::Costmap2DROS, the parameter server and the global plan to the core.
 add_library(carolo_teb_planner src/teb_local_planner_ros.cpp)
 target_link_libraries(carolo_teb_planner carolo_teb_planner_core ${catkin_LIBRARIES} pluginlib::pluginlib)
 add_dependencies(carolo_teb_planner ${catkin_EXPORTED_TARGETS})
@@ -33,8 +44,22 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(FILES blp_plugin.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  # The tests run the deployed configuration, read from its source file. By path, not through a
+  # test_depend on carolo_bringup: carolo_bringup depends on every node package, this one included,
+  # so that would be a cycle in catkin's order.
+  set(CAROLO_NAVIGATION_YAML "${CMAKE_CURRENT_SOURCE_DIR}/../carolo_bringup/config/navigation.yaml")
   catkin_add_gtest(test_teb_planner test/test_teb_planner.cpp)
   target_link_libraries(test_teb_planner carolo_teb_planner_core gtest_main)
+  target_compile_definitions(test_teb_planner PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}")
   catkin_add_gtest(test_goal_approach test/test_goal_approach.cpp)
   target_link_libraries(test_goal_approach carolo_teb_planner_core gtest_main)
+  target_compile_definitions(test_goal_approach PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}")
+  catkin_add_gtest(test_teb_params test/test_teb_params.cpp)
+  target_link_libraries(test_teb_params carolo_teb_planner_core gtest_main)
+  target_compile_definitions(test_teb_params PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}")
+
+  # The plugin's initialize on a parameter server: a bad value stops it with the parameter's name.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_teb_plugin_params test/teb_plugin_params.test test/test_teb_plugin_params.cpp)
+  target_link_libraries(test_teb_plugin_params carolo_teb_planner ${catkin_LIBRARIES})
 endif()

@@ -10,6 +10,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>carolo_nav_core</depend>
   <depend>carolo_costmap</depend>
+  <depend>carolo_params</depend>
   <depend>roscpp</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
@@ -17,9 +18,13 @@
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>pluginlib</depend>
-  <build_depend>libceres-dev</build_depend>
-  <build_depend>eigen</build_depend>
+  <!-- ceres is linked (shared library) and Eigen is in the public headers -->
+  <depend>libceres-dev</depend>
+  <depend>eigen</depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
+  <!-- The tests read carolo_bringup/config/navigation.yaml by path, deliberately without a
+       test_depend on carolo_bringup: it depends on this package (a cycle in catkin's order). -->
   <export>
     <carolo_nav_core plugin="${prefix}/blp_plugin.xml"/>
   </export>

@@ -45,6 +45,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_disc_rasterizer dynamic_cost_layer_core gtest_main)
   catkin_add_gtest(test_cloud_validation test/test_cloud_validation.cpp)
   target_link_libraries(test_cloud_validation dynamic_cost_layer_core gtest_main)
+  find_package(rostest REQUIRED)
+  add_rostest(test/dynamic_layer.test)
+  add_rostest(test/dynamic_layer_bad_params.test)
 endif()
 
 install(TARGETS dynamic_cost_layer_core dynamic_cost_layer bench_dynamic_layer
@@ -53,3 +56,5 @@ install(TARGETS dynamic_cost_layer_core dynamic_cost_layer bench_dynamic_layer
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS bench/bench_dynamic_layer.py bench/bench_global_costmap.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -20,6 +20,7 @@
   <depend>pluginlib</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosbash</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>map_msgs</test_depend>
   <test_depend>nav_msgs</test_depend>

@@ -10,8 +10,4 @@ catkin_package(CATKIN_DEPENDS rospy carolo_msgs sensor_msgs geometry_msgs nav_ms
 catkin_install_python(PROGRAMS nodes/road_detection nodes/road_record_evaluation
   bench/bench_road_detection.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-
-if(CATKIN_ENABLE_TESTING)
-  find_package(rostest REQUIRED)
-endif()
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

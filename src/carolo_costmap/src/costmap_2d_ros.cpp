@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 namespace carolo_costmap {
@@ -23,6 +24,22 @@ std::string xmlString(XmlRpc::XmlRpcValue& entry, const char* key, const std::st
                          "' (entries are {name: ..., type: ...})");
   }
   return static_cast<std::string>(entry[key]);
+}
+
+// costmap_2d's copyParentParameters: what a costmap sets for its standard layers (the older YAML
+// style) is copied into the layer's namespace before the layer starts, replacing the layer's own.
+void copyParentParameters(const ros::NodeHandle& costmap_nh, const std::string& layer_name, const std::string& type) {
+  static const std::map<std::string, std::vector<std::string> > kCopied = {
+      {"carolo_costmap::ObstacleLayer",
+       {"max_obstacle_height", "raytrace_range", "obstacle_range", "track_unknown_space"}},
+      {"carolo_costmap::InflationLayer", {"cost_scaling_factor", "inflation_radius"}}};
+  const auto names = kCopied.find(type);
+  if (names == kCopied.end()) return;
+  const ros::NodeHandle layer_nh(costmap_nh, layer_name);
+  for (const std::string& name : names->second) {
+    XmlRpc::XmlRpcValue value;
+    if (costmap_nh.getParam(name, value)) layer_nh.setParam(name, value);
+  }
 }
 }  // namespace
 
@@ -55,7 +72,7 @@ Costmap2DROS::Costmap2DROS(const std::string& name, tf2_ros::Buffer& tf)
     throw ParameterError("parameter '" + nh.resolveName("robot_base_frame") + "' is empty");
 
   layered_costmap_.reset(new LayeredCostmap(global_frame_, rolling_window, track_unknown_space));
-  // Rounded: 9 m / 0.05 m is 179.999... in floating point and must give 180 cells.
+  // Rounded, not truncated: 0.3 m / 0.05 m is 5.999... in floating point and must give 6 cells.
   const auto cells_x = static_cast<unsigned int>(std::lround(width / resolution));
   const auto cells_y = static_cast<unsigned int>(std::lround(height / resolution));
   layered_costmap_->resizeMap(cells_x, cells_y, resolution, origin_x, origin_y);
@@ -106,6 +123,7 @@ void Costmap2DROS::loadPlugins(const ros::NodeHandle& nh) {
     const std::string plugin_name = xmlString(plugins[i], "name", param, i);
     const std::string type = xmlString(plugins[i], "type", param, i);
     ROS_INFO("%s: using plugin \"%s\" (%s)", name_.c_str(), plugin_name.c_str(), type.c_str());
+    copyParentParameters(nh, plugin_name, type);
     boost::shared_ptr<Layer> plugin = plugin_loader_.createInstance(type);
     layered_costmap_->addPlugin(plugin);
     plugin->initialize(layered_costmap_.get(), name_ + "/" + plugin_name, &tf_);

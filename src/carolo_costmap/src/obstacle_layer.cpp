@@ -77,7 +77,8 @@ void ObstacleLayer::onInitialize() {
   footprint_clearing_enabled_ = carolo_params::read(nh, "footprint_clearing_enabled", true);
   max_obstacle_height_ = carolo_params::readInRange(nh, "max_obstacle_height", 2.0, -1e9);
   combination_method_ = carolo_params::readInRange(nh, "combination_method", 1, 0, 1);
-  const bool track_unknown_space = carolo_params::read(nh, "track_unknown_space", layered_costmap_->isTrackingUnknown());
+  const bool track_unknown_space =
+      carolo_params::read(nh, "track_unknown_space", layered_costmap_->isTrackingUnknown());
   default_value_ = track_unknown_space ? NO_INFORMATION : FREE_SPACE;
   const double transform_tolerance = carolo_params::readInRange(nh, "transform_tolerance", 0.2, 0.0);
   const std::string sources = carolo_params::read<std::string>(nh, "observation_sources", "");
@@ -101,11 +102,11 @@ void ObstacleLayer::onInitialize() {
     const double raytrace_range = readSearchedRange(source_node, "raytrace_range", 3.0);
 
     if (!(min_obstacle_height <= max_obstacle_height))
-      throw carolo_params::ParameterError("parameters '" + source_node.resolveName("min_obstacle_height") + "' must not exceed '" +
-                           source_node.resolveName("max_obstacle_height") + "'");
+      throw carolo_params::ParameterError("parameters '" + source_node.resolveName("min_obstacle_height") +
+                                          "' must not exceed '" + source_node.resolveName("max_obstacle_height") + "'");
     if (data_type != "LaserScan" && data_type != "PointCloud2" && data_type != "PointCloud")
       throw carolo_params::ParameterError("parameter '" + source_node.resolveName("data_type") + "' = '" + data_type +
-                           "' is not one of LaserScan, PointCloud2, PointCloud");
+                                          "' is not one of LaserScan, PointCloud2, PointCloud");
     if (inf_is_valid && data_type != "LaserScan")
       ROS_WARN("%s: inf_is_valid only applies to LaserScan sources; ignored for '%s'", name_.c_str(), source.c_str());
 
@@ -121,13 +122,13 @@ void ObstacleLayer::onInitialize() {
 
     if (data_type == "LaserScan") {
       const bool valid_inf = inf_is_valid;
-      subscribeSource<sensor_msgs::LaserScan>(
-          g_nh, topic, [this, buffer, valid_inf](const sensor_msgs::LaserScanConstPtr& m) {
-            if (valid_inf)
-              laserScanValidInfCallback(m, buffer);
-            else
-              laserScanCallback(m, buffer);
-          });
+      subscribeSource<sensor_msgs::LaserScan>(g_nh, topic,
+                                              [this, buffer, valid_inf](const sensor_msgs::LaserScanConstPtr& m) {
+                                                if (valid_inf)
+                                                  laserScanValidInfCallback(m, buffer);
+                                                else
+                                                  laserScanCallback(m, buffer);
+                                              });
     } else if (data_type == "PointCloud2") {
       subscribeSource<sensor_msgs::PointCloud2>(
           g_nh, topic, [this, buffer](const sensor_msgs::PointCloud2ConstPtr& m) { pointCloud2Callback(m, buffer); });

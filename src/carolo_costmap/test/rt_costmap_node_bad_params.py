@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """costmap_node stops (exit code 1) on invalid parameters with a fatal message naming the parameter.
 
-The test node sets each node's parameters, runs costmap_node under that name and reads its output.
+The test node sets each node's parameters (those under ".." one level above the costmap), runs
+costmap_node under that name and reads its output.
 """
 import subprocess
 import unittest
@@ -43,6 +44,11 @@ CASES = {
         {"plugins": [{"name": "mystery"}]},
         "parameter '/bad_plugins/costmap/plugins': entry 0 needs a string 'type'",
     ),
+    # searchParam: a robot_radius one level up (the node's private namespace) is found and checked
+    "bad_parent_radius": (
+        {"plugins": [], "..": {"robot_radius": -1.0}},
+        "parameter '/bad_parent_radius/robot_radius' = -1 is outside [0, 100]",
+    ),
     "unknown_plugin": (
         {"plugins": [{"name": "mystery", "type": "carolo_costmap::NoSuchLayer"}]},
         "carolo_costmap::NoSuchLayer",
@@ -58,7 +64,10 @@ class TestBadParams(unittest.TestCase):
     def test_each_bad_parameter_is_named(self) -> None:
         for name, (params, needle) in CASES.items():
             with self.subTest(node=name):
-                rospy.set_param(f"/{name}/costmap", params)
+                costmap = {key: value for key, value in params.items() if key != ".."}
+                rospy.set_param(f"/{name}/costmap", costmap)
+                for key, value in params.get("..", {}).items():
+                    rospy.set_param(f"/{name}/{key}", value)
                 proc = subprocess.run(["rosrun", "carolo_costmap", "costmap_node", f"__name:={name}"],
                                       capture_output=True, text=True, timeout=TIMEOUT)
                 output = proc.stdout + proc.stderr

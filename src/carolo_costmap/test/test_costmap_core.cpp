@@ -466,6 +466,50 @@ TEST(Footprint, RadiiPaddingAndTransform) {
   EXPECT_NEAR(moved[0].y, 2.0 + 0.25, 1e-12);
 }
 
+// costmap_2d's padFootprint: each coordinate moves by the padding with its sign, a 0 stays 0.
+TEST(Footprint, PaddingKeepsVerticesOnTheAxes) {
+  std::vector<geometry_msgs::Point> diamond =
+      carolo_costmap::parseFootprintString("[[0.3,0],[0,0.2],[-0.3,0],[0,-0.2]]");
+  carolo_costmap::padFootprint(diamond, 0.05);
+  const double expected[4][2] = {{0.35, 0.0}, {0.0, 0.25}, {-0.35, 0.0}, {0.0, -0.25}};
+  ASSERT_EQ(diamond.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_DOUBLE_EQ(diamond[i].x, expected[i][0]) << "vertex " << i;
+    EXPECT_DOUBLE_EQ(diamond[i].y, expected[i][1]) << "vertex " << i;
+  }
+  // Still symmetric: the padded diamond is not skewed.
+  EXPECT_DOUBLE_EQ(diamond[0].x, -diamond[2].x);
+  EXPECT_DOUBLE_EQ(diamond[1].y, -diamond[3].y);
+
+  // A negative padding shrinks along the same directions; a vertex at the origin does not move.
+  std::vector<geometry_msgs::Point> triangle = carolo_costmap::parseFootprintString("[[0,0],[0.4,0.2],[0.4,-0.2]]");
+  carolo_costmap::padFootprint(triangle, -0.1);
+  EXPECT_EQ(triangle[0].x, 0.0);
+  EXPECT_EQ(triangle[0].y, 0.0);
+  EXPECT_DOUBLE_EQ(triangle[1].x, 0.3);
+  EXPECT_DOUBLE_EQ(triangle[1].y, 0.1);
+  EXPECT_DOUBLE_EQ(triangle[2].y, -0.1);
+}
+
+TEST(Footprint, PaddingTheDefaultRoundFootprint) {
+  // costmap_2d's default: robot_radius 0.46 (a 16-gon, vertex k at angle k * 22.5 deg), padding 0.01.
+  std::vector<geometry_msgs::Point> round = carolo_costmap::makeFootprintFromRadius(0.46);
+  carolo_costmap::padFootprint(round, 0.01);
+  ASSERT_EQ(round.size(), 16u);
+  // Vertex 0 lies on the x axis: it moves outwards along x only, to (0.47, 0) (not (0.47, 0.01)).
+  EXPECT_DOUBLE_EQ(round[0].x, 0.47);
+  EXPECT_EQ(round[0].y, 0.0);
+  // Vertex 2 at 45 deg: 0.46 * sqrt(2) / 2 + 0.01 on both axes.
+  EXPECT_NEAR(round[2].x, 0.46 * std::sqrt(0.5) + 0.01, 1e-12);
+  EXPECT_NEAR(round[2].y, 0.46 * std::sqrt(0.5) + 0.01, 1e-12);
+  // Vertex 6 at 135 deg: (-(0.46 * sqrt(2) / 2 + 0.01), 0.46 * sqrt(2) / 2 + 0.01).
+  EXPECT_NEAR(round[6].x, -(0.46 * std::sqrt(0.5) + 0.01), 1e-12);
+  EXPECT_NEAR(round[6].y, 0.46 * std::sqrt(0.5) + 0.01, 1e-12);
+  // Vertex 4 at 90 deg: y = 0.47 (its x, 0.46 * cos(pi / 2) = 2.8e-17, is not exactly 0 in floating point).
+  EXPECT_DOUBLE_EQ(round[4].y, 0.47);
+  EXPECT_DOUBLE_EQ(round[12].y, -0.47);
+}
+
 TEST(Footprint, ConvexPolygonCostFillsTheCellsInside) {
   Costmap2D map(40, 40, 0.05, -1.0, -1.0, LETHAL_OBSTACLE);
   const auto square = carolo_costmap::parseFootprintString("[[0.3,0.2],[0.3,-0.2],[-0.3,-0.2],[-0.3,0.2]]");

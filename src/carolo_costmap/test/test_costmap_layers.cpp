@@ -16,8 +16,8 @@
 #include <carolo_costmap/layered_costmap.h>
 #include <carolo_costmap/observation_buffer.h>
 #include <carolo_costmap/obstacle_layer.h>
-#include <carolo_costmap/params.h>
 #include <carolo_costmap/test_support.h>
+#include <carolo_params/params.h>
 
 using carolo_costmap::Costmap2D;
 using carolo_costmap::FREE_SPACE;
@@ -243,18 +243,18 @@ TEST(FootprintParams, XmlRpcListsAndErrors) {
 }
 
 TEST(Params, RangeErrorsNameTheParameter) {
-  EXPECT_NO_THROW(carolo_costmap::checkParamRange("/c/resolution", 0.05, 1e-4, 100.0));
-  EXPECT_NO_THROW(carolo_costmap::checkParamRange("/c/combination_method", 1, 0, 1));
+  EXPECT_NO_THROW(carolo_params::checkRange("/c/resolution", 0.05, 1e-4, 100.0));
+  EXPECT_NO_THROW(carolo_params::checkRange("/c/combination_method", 1, 0, 1));
   try {
-    carolo_costmap::checkParamRange("/c/obstacle_layer/scan/obstacle_range", -2.5, 0.0, 1e9);
+    carolo_params::checkRange("/c/obstacle_layer/scan/obstacle_range", -2.5, 0.0, 1e9);
     FAIL();
-  } catch (const carolo_costmap::ParameterError& e) {
+  } catch (const carolo_params::ParameterError& e) {
     EXPECT_NE(std::string(e.what()).find("'/c/obstacle_layer/scan/obstacle_range' = -2.5 is outside [0,"),
               std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(carolo_costmap::checkParamRange("/c/width", std::nan(""), 0.05, 1e5), carolo_costmap::ParameterError);
-  EXPECT_THROW(carolo_costmap::checkParamRange("/c/combination_method", 2, 0, 1), carolo_costmap::ParameterError);
+  EXPECT_THROW(carolo_params::checkRange("/c/width", std::nan(""), 0.05, 1e5), carolo_params::ParameterError);
+  EXPECT_THROW(carolo_params::checkRange("/c/combination_method", 2, 0, 1), carolo_params::ParameterError);
 }
 
 namespace {

@@ -11,16 +11,13 @@ from pathlib import Path
 import carolo_course.course_gen as cg
 import numpy as np
 import pytest
-from carolo_course.config import RobotConfig
-from carolo_sim.oracle import OracleDriver
 from carolo_course.track import Scenario, Track, load_scenario, load_track, parse_track
-from carolo_sim.world import SimWorld
 
 SEEDS = range(50)
 LANE_OF_SEED = ("right", "left", "mixed")
 N_OBSTACLES = 5
 FAR_DS = 4.0  # m along the centre line beyond which two road-border points must be a lane width apart
-NODE = Path(__file__).resolve().parents[1] / "nodes" / "random_scenario"
+SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "random_scenario"
 
 
 @pytest.fixture(scope="module")
@@ -153,7 +150,7 @@ def test_bad_requests_fail_clearly() -> None:
 
 
 def test_the_script_writes_a_loadable_scenario_and_prints_its_path(tmp_path: Path) -> None:
-    out = subprocess.run([sys.executable, str(NODE), "--seed", "3", "--obstacles", "4", "--lane", "left",
+    out = subprocess.run([sys.executable, str(SCRIPT), "--seed", "3", "--obstacles", "4", "--lane", "left",
                           "--out", str(tmp_path / "s3")], capture_output=True, text=True, check=True)
     path = Path(out.stdout.strip())
     assert path == tmp_path / "s3" / "scenario.yaml"
@@ -177,32 +174,3 @@ def test_min_right_radius_keeps_right_lane_obstacles_out_of_tight_curves() -> No
                     assert k <= 1 / allowed + 1e-9, (seed, o)
                 tight_by_default += o["lane"] == "right" and not allowed and k > 1 / 2.5
     assert tight_by_default > 0  # by default tight curves are not excluded (passing is possible there)
-
-
-def test_the_oracle_passes_right_lane_obstacles_in_a_2m_curve_without_contact(
-        tmp_path: Path, cfg: RobotConfig, urdf: str) -> None:
-    """Simulator ground truth for the passability rule: pure pursuit that swerves to the left lane
-    beside right-lane obstacles drives a whole lap of a generated course with an obstacle in a curve
-    of 2 m centre radius, touching nothing and staying on the road."""
-    sc = load_scenario(str(cg.write(tmp_path, 11, 5, "right")))
-    tr = sc.track
-    tight = [o for o in sc.obstacles if abs(tr.curvature_at(o.s)[0]) >= 1 / 2.0 - 1e-9]
-    assert tight and all(o.lane == "right" for o in tight)  # the case this test is about
-    world, driver = SimWorld(sc, cfg, urdf), OracleDriver(sc)
-    try:
-        travelled, last_s, max_off, touched, step = 0.0, sc.robot_s, 0.0, set(), 0
-        while travelled < tr.length and world.t < 200.0:
-            if step % 10 == 0:  # 20 Hz commands
-                x, y, yaw = world.pose2d()
-                world.command(*driver.command(x, y, yaw))
-                s, off = tr.project(x, y)
-                travelled += math.remainder(float(s[0]) - last_s, tr.length)
-                last_s, max_off = float(s[0]), max(max_off, abs(float(off[0])))
-            world.step()
-            touched |= {c[0] for c in world.contacts}
-            step += 1
-    finally:
-        world.close()
-    assert travelled >= tr.length, f"lap not completed in {world.t:.0f} s"
-    assert not touched
-    assert max_off <= tr.lane_width - cfg.geometry.base_radius  # the robot's disc stays on the road

@@ -104,7 +104,8 @@ def test_unknown_field_and_malformed_yaml(tmp_path: Path) -> None:
     p = _write(tmp_path, "lane_width: [0.9\n")
     with pytest.raises(CourseError, match="malformed YAML"):
         load_track(str(p))
-    with pytest.raises(CourseError, match=r"field 'segments\[0\]': unknown segment type 'spiral'"):
+    unknown_segment = r"x\.yaml: field 'segments\[0\]\.spiral': unknown field \(known: arc, straight\)"
+    with pytest.raises(CourseError, match=unknown_segment):
         parse_track({"lane_width": 0.9, "closed": False, "segments": [{"spiral": 3}]}, "x.yaml")
 
 

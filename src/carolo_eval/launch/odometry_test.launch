@@ -13,8 +13,11 @@
     <arg name="odom_tf" value="none"/>
     <arg name="camera" value="false"/>
   </include>
-  <include file="$(find carolo_localization)/launch/ekf.launch"/>
   <include file="$(find carolo_localization)/launch/ekf.launch">
+    <arg name="config" value="$(find carolo_bringup)/config/ekf.yaml"/>
+  </include>
+  <include file="$(find carolo_localization)/launch/ekf.launch">
+    <arg name="config" value="$(find carolo_bringup)/config/ekf.yaml"/>
     <arg name="node_name" value="ekf_no_control"/>
     <arg name="use_control" value="false"/>
     <arg name="publish_tf" value="false"/>

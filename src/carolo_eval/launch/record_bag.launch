@@ -9,6 +9,8 @@
     <arg name="duration" value="$(arg duration)"/>
     <arg name="odom_tf" value="sim"/>
   </include>
-  <include file="$(find road_detection)/launch/road_detection.launch"/>
+  <include file="$(find road_detection)/launch/road_detection.launch">
+    <arg name="config" value="$(find carolo_bringup)/config/road_detection.yaml"/>
+  </include>
   <node pkg="rosbag" type="record" name="record" args="-O $(arg bag) camera/image_raw camera/camera_info /tf /tf_static encoder_odom roadDetection/road"/>
 </launch>

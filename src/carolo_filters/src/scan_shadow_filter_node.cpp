@@ -28,11 +28,15 @@ class ScanShadowFilterNode {
     using carolo_filters::kNeighborsRange;
     using carolo_filters::kWindowRange;
     carolo_filters::ShadowFilterParams p;
-    p.min_angle = carolo_params::readInRange(private_nh, "min_angle", p.min_angle, kMinAngleRange.low, kMinAngleRange.high);
-    p.max_angle = carolo_params::readInRange(private_nh, "max_angle", p.max_angle, kMaxAngleRange.low, kMaxAngleRange.high);
-    p.neighbors = carolo_params::readInRange(private_nh, "neighbors", p.neighbors, kNeighborsRange.low, kNeighborsRange.high);
+    p.min_angle =
+        carolo_params::readInRange(private_nh, "min_angle", p.min_angle, kMinAngleRange.low, kMinAngleRange.high);
+    p.max_angle =
+        carolo_params::readInRange(private_nh, "max_angle", p.max_angle, kMaxAngleRange.low, kMaxAngleRange.high);
+    p.neighbors =
+        carolo_params::readInRange(private_nh, "neighbors", p.neighbors, kNeighborsRange.low, kNeighborsRange.high);
     p.window = carolo_params::readInRange(private_nh, "window", p.window, kWindowRange.low, kWindowRange.high);
-    p.remove_shadow_start_point = carolo_params::read(private_nh, "remove_shadow_start_point", p.remove_shadow_start_point);
+    p.remove_shadow_start_point =
+        carolo_params::read(private_nh, "remove_shadow_start_point", p.remove_shadow_start_point);
     return p;
   }
 

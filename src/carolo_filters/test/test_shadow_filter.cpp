@@ -5,6 +5,8 @@
 #include <limits>
 #include <random>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "carolo_filters/shadow_filter.h"
@@ -250,16 +252,36 @@ TEST(ShadowFilter, RemovesTheShadowStartPointOnlyWhenAsked) {
   EXPECT_TRUE(std::isnan(ranges[scene.box_beams.back()]));
 }
 
-TEST(ClampParams, BringsParametersIntoRange) {
+TEST(ValidateParams, RejectsEachParameterOutsideItsRangeByName) {
+  EXPECT_NO_THROW(carolo_filters::validateParams(ShadowFilterParams{}));
+  ShadowFilterParams edges;  // the ends of every range are allowed
+  edges.min_angle = 90.0;
+  edges.max_angle = 90.0;
+  edges.neighbors = 0;
+  edges.window = 1000;
+  EXPECT_NO_THROW(ShadowFilter{edges});
+
+  const auto expectRejected = [](const ShadowFilterParams& p, const std::string& needle) {
+    try {
+      ShadowFilter filter(p);
+      ADD_FAILURE() << "accepted, expected: " << needle;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
   ShadowFilterParams p;
   p.min_angle = -5;
+  expectRejected(p, "min_angle = -5 is outside [0, 90]");
+  p = ShadowFilterParams{};
+  p.min_angle = std::nan("");
+  expectRejected(p, "min_angle = nan");
+  p = ShadowFilterParams{};
   p.max_angle = 200;
+  expectRejected(p, "max_angle = 200 is outside [90, 180]");
+  p = ShadowFilterParams{};
   p.neighbors = -1;
-  p.window = 1;
-  const auto messages = carolo_filters::clampParams(p);
-  EXPECT_EQ(messages.size(), 3u);
-  EXPECT_EQ(p.min_angle, 0.0);
-  EXPECT_EQ(p.max_angle, 180.0);
-  EXPECT_EQ(p.neighbors, 0);
-  EXPECT_NE(messages[0].find("min_angle"), std::string::npos);
+  expectRejected(p, "neighbors = -1 is outside [0, 1000]");
+  p = ShadowFilterParams{};
+  p.window = 1001;
+  expectRejected(p, "window = 1001 is outside [0, 1000]");
 }

@@ -1,11 +1,14 @@
 #include "carolo_global_planner/global_planner_ros.h"
+#include "carolo_global_planner/read_planner_params.h"
 
 #include <cmath>
-#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <carolo_costmap/costmap_2d.h>
 #include <carolo_costmap/costmap_2d_ros.h>
 #include <carolo_costmap/costmap_snapshot.h>
+#include <carolo_params/params.h>
 #include <nav_msgs/Path.h>
 #include <tf2/utils.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -18,37 +21,34 @@ double yawOf(const geometry_msgs::Pose& pose) {
   if (q.x == 0 && q.y == 0 && q.z == 0 && q.w == 0) return 0.0;  // an unset quaternion
   return tf2::getYaw(q);
 }
+
+// The parameter server below nh as a source for readPlannerParams, through carolo_params::read.
+class RosParams {
+ public:
+  explicit RosParams(const ros::NodeHandle& nh) : nh_(nh) {}
+  template <typename T>
+  T read(const std::string& name, const T& default_value) const {
+    return carolo_params::read(nh_, name, default_value);
+  }
+  std::string prefix() const { return nh_.getNamespace(); }
+
+ private:
+  ros::NodeHandle nh_;
+};
+
 }  // namespace
 
 PlannerParams readPlannerParams(const ros::NodeHandle& nh) {
-  PlannerParams p;
-  nh.param("use_dijkstra", p.use_dijkstra, p.use_dijkstra);
-  nh.param("use_quadratic", p.use_quadratic, p.use_quadratic);
-  nh.param("use_grid_path", p.use_grid_path, p.use_grid_path);
-  nh.param("neutral_cost", p.neutral_cost, p.neutral_cost);
-  nh.param("cost_factor", p.cost_factor, p.cost_factor);
-  nh.param("lethal_cost", p.lethal_cost, p.lethal_cost);
-  nh.param("allow_unknown", p.allow_unknown, p.allow_unknown);
-  nh.param("default_tolerance", p.default_tolerance, p.default_tolerance);
-  nh.param("orientation_mode", p.orientation_mode, p.orientation_mode);
-  nh.param("orientation_window_size", p.orientation_window_size, p.orientation_window_size);
-  nh.param("outline_map", p.outline_map, p.outline_map);
-  const std::string problem = p.validate();
-  if (!problem.empty()) throw std::invalid_argument(nh.getNamespace() + ": " + problem);
-  return p;
+  return readPlannerParams(RosParams(nh));
 }
 
 void GlobalPlanner::initialize(std::string name, carolo_costmap::Costmap2DROS* costmap_ros) {
   name_ = name;
   costmap_ros_ = costmap_ros;
   ros::NodeHandle nh("~/" + name);
-  PlannerParams params;
-  try {
-    params = readPlannerParams(nh);
-  } catch (const std::invalid_argument& e) {
-    ROS_ERROR("%s; using the defaults instead", e.what());
-    params = PlannerParams();
-  }
+  // A bad value throws carolo_params::ParameterError out of initialize: the navigator stops at
+  // start-up rather than plan with a configuration nobody wrote.
+  const PlannerParams params = readPlannerParams(nh);
   if (params.outline_map)
     ROS_WARN("%s: outline_map is true: on a rolling-window costmap the lethal outline blocks the border cells",
              nh.getNamespace().c_str());

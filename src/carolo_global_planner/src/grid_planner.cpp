@@ -4,8 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <queue>
-#include <sstream>
 #include <utility>
+
+#include <carolo_params/params.h>
 
 namespace carolo_global_planner {
 
@@ -21,21 +22,15 @@ double normalizeAngle(double a) {
 }
 }  // namespace
 
-std::string PlannerParams::validate() const {
-  std::ostringstream err;
-  if (!(neutral_cost > 0.0))
-    err << "neutral_cost must be > 0 (got " << neutral_cost << ")";
-  else if (!(cost_factor >= 0.0))
-    err << "cost_factor must be >= 0 (got " << cost_factor << ")";
-  else if (lethal_cost < 1 || lethal_cost > 255)
-    err << "lethal_cost must be in [1, 255] (got " << lethal_cost << ")";
-  else if (!(default_tolerance >= 0.0))
-    err << "default_tolerance must be >= 0 (got " << default_tolerance << ")";
-  else if (orientation_mode < 0 || orientation_mode > 6)
-    err << "orientation_mode must be in [0, 6] (got " << orientation_mode << ")";
-  else if (orientation_window_size < 1)
-    err << "orientation_window_size must be >= 1 (got " << orientation_window_size << ")";
-  return err.str();
+void PlannerParams::check(const std::string& prefix) const {
+  const auto full = [&](const char* name) { return prefix.empty() ? std::string(name) : prefix + "/" + name; };
+  // A step must cost something for the A* heuristic (neutral_cost per cell) to mean anything.
+  carolo_params::checkRange(full("neutral_cost"), neutral_cost, 0.001, 1e6);
+  carolo_params::checkRange(full("cost_factor"), cost_factor, 0.0, 1e6);
+  carolo_params::checkRange(full("lethal_cost"), lethal_cost, 1, 255);
+  carolo_params::checkRange(full("default_tolerance"), default_tolerance, 0.0, 1000.0);
+  carolo_params::checkRange(full("orientation_mode"), orientation_mode, 0, 6);
+  carolo_params::checkRange(full("orientation_window_size"), orientation_window_size, 1, 100000);
 }
 
 const char* toString(PlanStatus status) {

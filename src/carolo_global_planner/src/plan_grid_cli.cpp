@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <carolo_params/params.h>
+
 #include "carolo_global_planner/grid_planner.h"
 
 using namespace carolo_global_planner;
@@ -48,9 +50,10 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const std::string problem = params.validate();
-  if (!problem.empty()) {
-    std::cerr << "invalid parameters: " << problem << "\n";
+  try {
+    params.check();
+  } catch (const carolo_params::ParameterError& e) {
+    std::cerr << "invalid parameters: " << e.what() << "\n";
     return 2;
   }
   carolo_nav_core::CostGridView grid;

@@ -5,16 +5,22 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <random>
+#include <string>
 #include <vector>
 
+#include <carolo_params/params.h>
+
 #include "carolo_global_planner/grid_planner.h"
+#include "carolo_global_planner/read_planner_params.h"
 
 using carolo_global_planner::GridPlanner;
 using carolo_global_planner::PlannerParams;
 using carolo_global_planner::PlanResult;
 using carolo_global_planner::PlanStatus;
 using carolo_global_planner::Pose2D;
+using carolo_global_planner::readPlannerParams;
 using carolo_nav_core::CostGridView;
 
 namespace {
@@ -270,12 +276,50 @@ TEST(GridPlanner, OrientationFollowsThePathAndEndsWithTheGoalYaw) {
   EXPECT_DOUBLE_EQ(r.poses.back().yaw, 1.0);
 }
 
-TEST(PlannerParams, RejectsOutOfRangeValues) {
+namespace {
+// A parameter source for readPlannerParams with numbers set by name (ints and bools cast from them).
+struct MapParams {
+  std::map<std::string, double> values;
+  template <typename T>
+  T read(const std::string& name, const T& default_value) const {
+    const auto it = values.find(name);
+    return it == values.end() ? default_value : static_cast<T>(it->second);
+  }
+  std::string prefix() const { return "/move_base/GlobalPlanner"; }
+};
+
+std::string readError(const MapParams& params) {
+  try {
+    readPlannerParams(params);
+  } catch (const carolo_params::ParameterError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(PlannerParams, RejectsOutOfRangeValuesWithTheirNameValueAndRange) {
+  EXPECT_NO_THROW(PlannerParams().check());
+  EXPECT_EQ(readError(MapParams{}), "");
+  EXPECT_EQ(readError(MapParams{{{"neutral_cost", 0.0}}}),
+            "parameter '/move_base/GlobalPlanner/neutral_cost' = 0 is outside [0.001, 1e+06]");
+  EXPECT_EQ(readError(MapParams{{{"orientation_mode", 9}}}),
+            "parameter '/move_base/GlobalPlanner/orientation_mode' = 9 is outside [0, 6]");
+  EXPECT_EQ(readError(MapParams{{{"lethal_cost", 256}}}),
+            "parameter '/move_base/GlobalPlanner/lethal_cost' = 256 is outside [1, 255]");
+  EXPECT_EQ(readError(MapParams{{{"default_tolerance", -1.0}}}),
+            "parameter '/move_base/GlobalPlanner/default_tolerance' = -1 is outside [0, 1000]");
   PlannerParams p;
-  EXPECT_TRUE(p.validate().empty());
-  p.neutral_cost = 0;
-  EXPECT_NE(p.validate().find("neutral_cost"), std::string::npos);
-  p = PlannerParams();
-  p.orientation_mode = 9;
-  EXPECT_NE(p.validate().find("orientation_mode"), std::string::npos);
+  p.cost_factor = std::nan("");
+  EXPECT_THROW(p.check("GlobalPlanner"), carolo_params::ParameterError);
+}
+
+TEST(PlannerParams, UnsetParametersTakeTheDocumentedDefaults) {
+  const PlannerParams p = readPlannerParams(MapParams{{{"neutral_cost", 20.0}, {"use_dijkstra", 1.0}}});
+  const PlannerParams defaults;
+  EXPECT_DOUBLE_EQ(p.neutral_cost, 20.0);
+  EXPECT_TRUE(p.use_dijkstra);
+  EXPECT_EQ(p.lethal_cost, defaults.lethal_cost);
+  EXPECT_DOUBLE_EQ(p.default_tolerance, defaults.default_tolerance);
+  EXPECT_EQ(p.orientation_window_size, defaults.orientation_window_size);
 }

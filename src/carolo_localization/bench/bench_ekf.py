@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Benchmark of the EKF: time per predict + update, and the node's CPU share in a live replay.
 
-1. Core: the shipped configuration fed a synthetic drive (50 Hz wheel twist, 100 Hz IMU yaw + yaw
+1. Core: the deployed configuration fed a synthetic drive (50 Hz wheel twist, 100 Hz IMU yaw + yaw
    rate, 20 Hz cmd_vel); every measurement is one predict + correct, timed one by one.
-2. Node: a private roscore, ekf_node with config/ekf.yaml, and this process publishing the same
+2. Node: a private roscore, ekf_node with carolo_bringup/config/ekf.yaml, and this process publishing the same
    stream live (wall time) for `--seconds`; CPU share from /proc/<pid>/stat of the node only.
 Writes bench-results/ekf.json (workspace root) with the figures and the machine.
 """
@@ -24,14 +24,14 @@ from pathlib import Path
 
 import numpy as np
 import yaml
-from carolo_testing.bench_util import process_cpu_seconds
-from carolo_testing.session import free_port
 from carolo_localization.ekf import VX, VY, VYAW, YAW, LocalizationFilter, Measurement
 from carolo_localization.params import load_config
+from carolo_testing.bench_util import process_cpu_seconds
+from carolo_testing.session import free_port
 
 PKG = Path(__file__).resolve().parent.parent
 WS = PKG.parent.parent
-CONFIG = PKG / "config" / "ekf.yaml"
+CONFIG = WS / "src" / "carolo_bringup" / "config" / "ekf.yaml"  # the deployed configuration
 
 
 def machine() -> dict:

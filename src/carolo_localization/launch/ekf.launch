@@ -1,6 +1,7 @@
 <launch>
   <!-- The EKF (robot_localization's job): odometry/filtered and odom -> base_footprint. -->
-  <arg name="config" default="$(find carolo_localization)/config/ekf.yaml"/>
+  <!-- the parameter file, e.g. $(find carolo_bringup)/config/ekf.yaml (the deployed one) -->
+  <arg name="config"/>
   <arg name="node_name" default="ekf_se"/>
   <arg name="use_control" default="true"/>
   <arg name="publish_tf" default="true"/>

@@ -9,9 +9,12 @@ import numpy as np
 import pytest
 import yaml
 from carolo_localization.ekf import VX, VY, VYAW, YAW, X
-from carolo_localization.params import ParameterError, load_config
+from carolo_localization.params import load_config
 
-CONFIG = Path(__file__).resolve().parent.parent / "config" / "ekf.yaml"
+from carolo_params import ParameterError
+
+# the deployed configuration (carolo_bringup holds it; a test resource, read by path)
+CONFIG = Path(__file__).resolve().parents[2] / "carolo_bringup" / "config" / "ekf.yaml"
 
 
 def getter(values: dict):

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Benchmark of the planner cores: global A* vs Dijkstra on the 9 x 9 m / 0.05 m window and the TEB
-local planner's control cycle in closed loop. Runs the C++ planner_benchmark binary, prints a table
-and writes bench-results/planners.json (workspace root) with the figures and the machine.
+local planner's control cycle in closed loop. Runs the C++ planner_benchmark binary
+(bench/planner_benchmark.cpp), which reads the planners' and the navigator's rates from the deployed
+carolo_bringup/config/navigation.yaml (another file: `bench_planners.py [repeats] [--config FILE]`),
+prints a table and writes bench-results/planners.json (workspace root) with the figures and the machine.
 
 Targets (issue 6): global plan median <= 5 ms (A*); local cycle median <= 10 ms, p95 <= 20 ms.
 """
@@ -17,9 +19,15 @@ from carolo_testing.bench_util import cpu_model, find_bench_binary, workspace_ro
 
 
 def main() -> int:
-    repeats = int(sys.argv[1]) if len(sys.argv) > 1 else 200
+    args = sys.argv[1:]
+    repeats = int(args[0]) if args and not args[0].startswith("--") else 200
+    config = args[args.index("--config") + 1] if "--config" in args else None
     binary = find_bench_binary("carolo_navigation", "planner_benchmark")
-    proc = subprocess.run([binary, str(repeats)], capture_output=True, text=True, timeout=900, check=True)
+    command = [binary, str(repeats)] + (["--config", config] if config else [])
+    proc = subprocess.run(command, capture_output=True, text=True, timeout=900, check=False)
+    if proc.returncode != 0:
+        # e.g. a bad value in the configuration: the benchmark names it on stderr
+        raise SystemExit(f"planner_benchmark failed ({proc.returncode}): {proc.stderr.strip()}")
     figures = json.loads(proc.stdout)
     print(f"{'case':28s} {'median ms':>10s} {'p95 ms':>10s}  notes")
     for name, f in figures.items():
@@ -36,6 +44,7 @@ def main() -> int:
     result = {
         "benchmark": "planners",
         "repeats": repeats,
+        "config": config or "carolo_bringup/config/navigation.yaml",
         "figures": figures,
         "targets_met": checks,
         "machine": {"nproc": os.cpu_count(), "cpu_model": cpu_model(), "python": platform.python_version()},

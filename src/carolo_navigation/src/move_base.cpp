@@ -1,8 +1,11 @@
 #include "carolo_navigation/move_base.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <carolo_costmap/costmap_2d_ros.h>
+#include <carolo_params/params.h>
 #include <geometry_msgs/Twist.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
@@ -12,6 +15,16 @@ namespace carolo_navigation {
 
 namespace {
 
+// Parameter ranges (README, "Parameters").
+constexpr double kMaxFrequency = 100.0;  // Hz
+constexpr double kMinControllerFrequency = 1.0;
+constexpr double kMaxPatience = 600.0;  // s
+constexpr double kMinAccLim = 0.01;     // braking must end in finite time
+constexpr double kMaxAccLim = 100.0;
+// The planner thread re-checks at least this often (wall s): the plan schedule runs on ROS time,
+// which may run slower or faster than the wall clock in simulation.
+constexpr double kMaxPlannerWait = 0.5;
+
 bool validQuaternion(const geometry_msgs::Quaternion& q) {
   const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
   if (!std::isfinite(n) || n < 1e-6) return false;
@@ -20,36 +33,87 @@ bool validQuaternion(const geometry_msgs::Quaternion& q) {
   return tilt / (n * n) < 1e-2;
 }
 
-double readPositive(const ros::NodeHandle& nh, const std::string& name, double fallback, bool allow_zero) {
-  double v = fallback;
-  nh.param(name, v, fallback);
-  if (!std::isfinite(v) || v < 0.0 || (!allow_zero && v == 0.0)) {
-    ROS_ERROR("%s/%s must be %s (got %f); using %f", nh.getNamespace().c_str(), name.c_str(),
-              allow_zero ? ">= 0" : "> 0", v, fallback);
-    return fallback;
+// pluginlib's name of a plugin (the part after the package), the namespace of its parameters.
+std::string pluginName(const std::string& lookup_name) {
+  const auto slash = lookup_name.rfind('/');
+  return slash == std::string::npos ? lookup_name : lookup_name.substr(slash + 1);
+}
+
+std::vector<std::pair<std::string, std::string>> readRecoveryBehaviors(const ros::NodeHandle& pnh) {
+  const std::string full_name = pnh.resolveName("recovery_behaviors");
+  XmlRpc::XmlRpcValue list;
+  if (!pnh.getParam("recovery_behaviors", list))
+    return {{"reset_dynamic_layer", "carolo_navigation/ResetLayerRecovery"},
+            {"clear_costmaps", "carolo_navigation/ClearCostmapRecovery"}};
+  if (list.getType() != XmlRpc::XmlRpcValue::TypeArray)
+    throw carolo_params::ParameterError("parameter '" + full_name + "' must be a list of {name, type}");
+  std::vector<std::pair<std::string, std::string>> entries;
+  for (int i = 0; i < list.size(); ++i) {
+    const std::string entry_name = full_name + "[" + std::to_string(i) + "]";
+    auto& entry = list[i];
+    if (entry.getType() != XmlRpc::XmlRpcValue::TypeStruct || !entry.hasMember("name") || !entry.hasMember("type") ||
+        entry["name"].getType() != XmlRpc::XmlRpcValue::TypeString ||
+        entry["type"].getType() != XmlRpc::XmlRpcValue::TypeString)
+      throw carolo_params::ParameterError("parameter '" + entry_name + "' needs a string name and a string type");
+    const std::string name = entry["name"], type = entry["type"];
+    if (!makeRecovery(type))
+      throw carolo_params::ParameterError("parameter '" + entry_name + "' has the unknown type '" + type +
+                                          "' (known: " + knownRecoveryTypes() + ")");
+    entries.emplace_back(name, type);
   }
-  return v;
+  return entries;
 }
 
 }  // namespace
+
+NavigatorParameters readNavigatorParameters(const ros::NodeHandle& pnh) {
+  using carolo_params::read;
+  using carolo_params::readInRange;
+  NavigatorParameters p;
+  p.global_planner = read<std::string>(pnh, "base_global_planner", "carolo_global_planner/GlobalPlanner");
+  p.local_planner = read<std::string>(pnh, "base_local_planner", "carolo_teb_planner/TebLocalPlannerROS");
+  NavigatorConfig& c = p.config;
+  c.planner_frequency = readInRange(pnh, "planner_frequency", 1.0, 0.0, kMaxFrequency);
+  c.controller_frequency = readInRange(pnh, "controller_frequency", 5.0, kMinControllerFrequency, kMaxFrequency);
+  c.planner_patience = readInRange(pnh, "planner_patience", 5.0, 0.0, kMaxPatience);
+  c.controller_patience = readInRange(pnh, "controller_patience", 15.0, 0.0, kMaxPatience);
+  c.recovery_behavior_enabled = read(pnh, "recovery_behavior_enabled", true);
+  // Braking limits: the navigator's own, else the local planner's (so braking matches what it plans with).
+  const std::string lp_ns = pluginName(p.local_planner);
+  const double planner_acc_x = readInRange(pnh, lp_ns + "/acc_lim_x", 0.5, kMinAccLim, kMaxAccLim);
+  const double planner_acc_theta = readInRange(pnh, lp_ns + "/acc_lim_theta", 0.3, kMinAccLim, kMaxAccLim);
+  c.acc_lim_x = readInRange(pnh, "acc_lim_x", planner_acc_x, kMinAccLim, kMaxAccLim);
+  c.acc_lim_theta = readInRange(pnh, "acc_lim_theta", planner_acc_theta, kMinAccLim, kMaxAccLim);
+  p.recovery_behaviors = readRecoveryBehaviors(pnh);
+  return p;
+}
+
+bool MoveBase::ControllerAdapter::setPlan() {
+  return owner_.controller_->setPlan(owner_.latest_plan_);
+}
+
+bool MoveBase::ControllerAdapter::isGoalReached() {
+  return owner_.controller_->isGoalReached();
+}
+
+bool MoveBase::ControllerAdapter::computeVelocityCommands(Twist2D& cmd) {
+  geometry_msgs::Twist twist;
+  if (!owner_.controller_->computeVelocityCommands(twist)) return false;
+  cmd = {twist.linear.x, twist.angular.z};
+  return true;
+}
+
+void MoveBase::ControllerAdapter::reset() {
+  owner_.controller_->reset();
+}
 
 MoveBase::MoveBase(tf2_ros::Buffer& tf)
     : tf_(tf),
       pnh_("~"),
       bgp_loader_("carolo_nav_core", "carolo_nav_core::BaseGlobalPlanner"),
       blp_loader_("carolo_nav_core", "carolo_nav_core::BaseLocalPlanner") {
-  std::string global_planner, local_planner;
-  pnh_.param<std::string>("base_global_planner", global_planner, "carolo_global_planner/GlobalPlanner");
-  pnh_.param<std::string>("base_local_planner", local_planner, "carolo_teb_planner/TebLocalPlannerROS");
-  planner_frequency_ = readPositive(pnh_, "planner_frequency", 1.0, true);
-  controller_frequency_ = readPositive(pnh_, "controller_frequency", 5.0, false);
-  planner_patience_ = readPositive(pnh_, "planner_patience", 5.0, true);
-  controller_patience_ = readPositive(pnh_, "controller_patience", 15.0, true);
-  pnh_.param("recovery_behavior_enabled", recovery_behavior_enabled_, true);
-  // Braking limits: the navigator's own, else the local planner's.
-  const std::string lp_ns = blp_loader_.getName(local_planner);
-  acc_lim_x_ = readPositive(pnh_, "acc_lim_x", pnh_.param(lp_ns + "/acc_lim_x", 0.5), false);
-  acc_lim_theta_ = readPositive(pnh_, "acc_lim_theta", pnh_.param(lp_ns + "/acc_lim_theta", 0.3), false);
+  // All of the navigator's own parameters first: a bad one stops the node before anything starts.
+  NavigatorParameters params = readNavigatorParameters(pnh_);
 
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 1);
   goal_pub_ = pnh_.advertise<move_base_msgs::MoveBaseActionGoal>("goal", 1);
@@ -59,13 +123,16 @@ MoveBase::MoveBase(tf2_ros::Buffer& tf)
   global_costmap_ = std::make_unique<carolo_costmap::Costmap2DROS>("global_costmap", tf_);
   local_costmap_ = std::make_unique<carolo_costmap::Costmap2DROS>("local_costmap", tf_);
 
-  planner_ = bgp_loader_.createSharedInstance(global_planner);
-  planner_->initialize(bgp_loader_.getName(global_planner), global_costmap_.get());
-  controller_ = blp_loader_.createSharedInstance(local_planner);
-  controller_->initialize(blp_loader_.getName(local_planner), &tf_, local_costmap_.get());
+  planner_ = bgp_loader_.createSharedInstance(params.global_planner);
+  planner_->initialize(bgp_loader_.getName(params.global_planner), global_costmap_.get());
+  controller_ = blp_loader_.createSharedInstance(params.local_planner);
+  controller_->initialize(blp_loader_.getName(params.local_planner), &tf_, local_costmap_.get());
+  loadRecoveryBehaviors(params.recovery_behaviors);
+  params.config.recovery_behavior_count = recoveries_.size();
+  navigator_ = std::make_unique<Navigator>(params.config, controller_adapter_);
   ROS_INFO("move_base: global planner %s, local planner %s, planner %.1f Hz, controller %.1f Hz",
-           global_planner.c_str(), local_planner.c_str(), planner_frequency_, controller_frequency_);
-  loadRecoveryBehaviors(pnh_);
+           params.global_planner.c_str(), params.local_planner.c_str(), params.config.planner_frequency,
+           params.config.controller_frequency);
 
   planner_thread_ = std::thread(&MoveBase::plannerThread, this);
   server_ = std::make_unique<actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>>(
@@ -74,45 +141,18 @@ MoveBase::MoveBase(tf2_ros::Buffer& tf)
 }
 
 MoveBase::~MoveBase() {
-  shutdown_ = true;
   {
-    std::lock_guard<std::mutex> lock(planner_mutex_);
-    run_planner_ = true;
+    std::lock_guard<std::mutex> lock(mutex_);
+    shutdown_ = true;
   }
   planner_cv_.notify_all();
   if (server_) server_->shutdown();
   if (planner_thread_.joinable()) planner_thread_.join();
 }
 
-void MoveBase::loadRecoveryBehaviors(ros::NodeHandle& pnh) {
-  XmlRpc::XmlRpcValue list;
-  std::vector<std::pair<std::string, std::string>> entries;
-  if (pnh.getParam("recovery_behaviors", list)) {
-    if (list.getType() != XmlRpc::XmlRpcValue::TypeArray) {
-      ROS_ERROR("%s/recovery_behaviors must be a list of {name, type}; using the defaults", pnh.getNamespace().c_str());
-    } else {
-      for (int i = 0; i < list.size(); ++i) {
-        if (list[i].getType() != XmlRpc::XmlRpcValue::TypeStruct || !list[i].hasMember("name") ||
-            !list[i].hasMember("type")) {
-          ROS_ERROR("%s/recovery_behaviors[%d] needs a name and a type; skipped", pnh.getNamespace().c_str(), i);
-          continue;
-        }
-        entries.emplace_back(static_cast<std::string>(list[i]["name"]), static_cast<std::string>(list[i]["type"]));
-      }
-    }
-  } else {
-    entries = {{"reset_dynamic_layer", "carolo_navigation/ResetLayerRecovery"},
-               {"clear_costmaps", "carolo_navigation/ClearCostmapRecovery"}};
-  }
+void MoveBase::loadRecoveryBehaviors(const std::vector<std::pair<std::string, std::string>>& entries) {
   for (const auto& [name, type] : entries) {
-    auto behaviour = makeRecovery(type);
-    if (!behaviour) {
-      ROS_ERROR(
-          "%s/recovery_behaviors: unknown type %s for %s (known: carolo_navigation/ClearCostmapRecovery, "
-          "carolo_navigation/ResetLayerRecovery); skipped",
-          pnh.getNamespace().c_str(), type.c_str(), name.c_str());
-      continue;
-    }
+    auto behaviour = makeRecovery(type);  // known: readNavigatorParameters checked the types
     behaviour->initialize(name, &tf_, global_costmap_.get(), local_costmap_.get());
     recoveries_.push_back(std::move(behaviour));
     recovery_names_.push_back(name);
@@ -160,45 +200,26 @@ bool MoveBase::acceptGoal(const geometry_msgs::PoseStamped& target, bool replaci
   }
   geometry_msgs::PoseStamped global;
   if (!toGlobalFrame(target, global, error)) return false;
-  // A goal replacing an active one (PoseFinder sends one every 0.5 s) keeps the patience timers (so a
-  // failing planner still ends in recovery and abort) and, while controlling, the current plan and the
-  // local planner's warm start until the new plan arrives.
-  const bool keep_plan = replacing && state_ == State::kControlling && have_plan_;
   {
-    std::lock_guard<std::mutex> lock(planner_mutex_);
+    std::lock_guard<std::mutex> lock(mutex_);
     planner_goal_ = global;
-    run_planner_ = true;
-    new_goal_ = true;
-    if (!keep_plan) plan_ready_ = false;
-    if (!replacing) {
-      plan_failed_ = false;
-      last_valid_plan_ = ros::Time::now();
-    }
+    navigator_->newGoal(ros::Time::now().toSec(), replacing);
   }
   planner_cv_.notify_all();
-  if (!replacing) {
-    recovery_index_ = 0;
-    last_valid_control_ = ros::Time::now();
-  }
-  if (keep_plan || (replacing && state_ == State::kClearing)) return true;
-  state_ = State::kPlanning;
-  have_plan_ = false;
-  controller_->reset();
   return true;
 }
 
-void MoveBase::stopPlanner() {
-  std::lock_guard<std::mutex> lock(planner_mutex_);
-  run_planner_ = false;
-}
-
 void MoveBase::plannerThread() {
-  std::unique_lock<std::mutex> lock(planner_mutex_);
+  std::unique_lock<std::mutex> lock(mutex_);
   while (!shutdown_) {
-    planner_cv_.wait(lock, [this] { return run_planner_ || shutdown_; });
-    if (shutdown_) break;
-    new_goal_ = false;
+    const auto request = navigator_->takePlanRequest(ros::Time::now().toSec());
+    if (!request) {
+      const double wait = std::min(navigator_->secondsUntilPlanDue(ros::Time::now().toSec()), kMaxPlannerWait);
+      planner_cv_.wait_for(lock, std::chrono::duration<double>(wait));
+      continue;
+    }
     const geometry_msgs::PoseStamped goal = planner_goal_;
+    const double planner_frequency = navigator_->config().planner_frequency;
     lock.unlock();
     const ros::WallTime start_time = ros::WallTime::now();
     std::vector<geometry_msgs::PoseStamped> plan;
@@ -209,25 +230,11 @@ void MoveBase::plannerThread() {
     else
       ok = planner_->makePlan(start, goal, plan) && !plan.empty();
     const double took = (ros::WallTime::now() - start_time).toSec();
-    lock.lock();
-    if (new_goal_) continue;  // planned for an outdated goal
-    if (ok) {
-      latest_plan_ = plan;
-      plan_ready_ = true;
-      plan_failed_ = false;
-      last_valid_plan_ = ros::Time::now();
-    } else {
-      plan_failed_ = true;
-    }
-    if (planner_frequency_ <= 0.0) {
-      if (ok) run_planner_ = false;  // plan once per goal; retry only while failing
-    }
-    if (missedRate(took, planner_frequency_))
+    if (missedRate(took, planner_frequency))
       ROS_WARN_THROTTLE(5.0, "move_base: planner loop missed its desired rate of %.2f Hz (planning took %.3f s)",
-                        planner_frequency_, took);
-    const double period = planner_frequency_ > 0.0 ? 1.0 / planner_frequency_ : 0.1;
-    const auto wake = std::chrono::steady_clock::now() + std::chrono::duration<double>(std::max(0.0, period - took));
-    planner_cv_.wait_until(lock, wake, [this] { return new_goal_ || shutdown_; });
+                        planner_frequency, took);
+    lock.lock();
+    if (navigator_->onPlanResult(ros::Time::now().toSec(), *request, ok) && ok) latest_plan_ = std::move(plan);
   }
 }
 
@@ -236,134 +243,89 @@ void MoveBase::publishCommand(const Twist2D& cmd) {
   msg.linear.x = cmd.v;
   msg.angular.z = cmd.omega;
   cmd_pub_.publish(msg);
-  last_cmd_ = cmd;
 }
 
-void MoveBase::publishBrake() {
-  publishCommand(brakeStep(last_cmd_, acc_lim_x_, acc_lim_theta_, 1.0 / controller_frequency_));
-}
-
-bool MoveBase::executeCycle() {
-  const ros::Time now = ros::Time::now();
-  move_base_msgs::MoveBaseFeedback feedback;
-  if (global_costmap_->getRobotPose(feedback.base_position)) server_->publishFeedback(feedback);
-
-  // Never drive blind (move_base's check, extended to the global costmap the plans come from): with a
-  // sensor source older than its expected_update_rate the local planner is not asked, the robot brakes
-  // within the acceleration limits, and the goal stays active. The outage does not count towards the
-  // patience timers; driving resumes as soon as the data is current again.
-  const bool local_current = local_costmap_->isCurrent();
-  const bool global_current = global_costmap_->isCurrent();
-  if (!local_current || !global_current) {
+void MoveBase::logNotes(const std::vector<NavigatorNote>& notes, bool local_current, bool global_current) {
+  for (const auto& note : notes) {
+    switch (note.event) {
+      case NavigatorEvent::kSensorOutageStarted:
+        ROS_WARN("move_base: sensor data out of date; braking to a stop, the goal stays active");
+        break;
+      case NavigatorEvent::kSensorOutageEnded:
+        ROS_INFO("move_base: sensor data current again; resuming");
+        break;
+      case NavigatorEvent::kPlanRejected:
+        ROS_ERROR_THROTTLE(1.0, "move_base: the local planner rejected the global plan");
+        break;
+      case NavigatorEvent::kPlannerPatienceExceeded:
+        ROS_WARN("move_base: no valid plan for %.1f s (planner_patience)", note.seconds);
+        break;
+      case NavigatorEvent::kBrakingWithoutValidPlan:
+        ROS_WARN_THROTTLE(1.0, "move_base: global planning failed; braking");
+        break;
+      case NavigatorEvent::kNonFiniteCommand:
+        ROS_ERROR_THROTTLE(1.0, "move_base: the local planner returned a non-finite command; braking");
+        break;
+      case NavigatorEvent::kControllerPatienceExceeded:
+        ROS_WARN("move_base: no valid control for %.1f s (controller_patience)", note.seconds);
+        break;
+      case NavigatorEvent::kRecoveriesExhausted:
+        break;  // the abort's message is logged with the result
+    }
+  }
+  if (!local_current || !global_current)
     ROS_WARN_THROTTLE(
         1.0,
         "move_base: Sensor data is out of date, we're not going to allow commanding of the base for "
         "safety (%s not current); braking",
         !local_current ? (!global_current ? "local_costmap and global_costmap" : "local_costmap") : "global_costmap");
-    if (!sensor_outage_) ROS_WARN("move_base: sensor data out of date; braking to a stop, the goal stays active");
-    sensor_outage_ = true;
-    publishBrake();
-    last_valid_control_ = now;
-    {
-      std::lock_guard<std::mutex> lock(planner_mutex_);
-      last_valid_plan_ = now;
-    }
-    return false;
-  }
-  if (sensor_outage_) {
-    ROS_INFO("move_base: sensor data current again; resuming");
-    sensor_outage_ = false;
-  }
+}
 
-  bool plan_failed = false;
+bool MoveBase::runCycle() {
+  bool finishing;
   {
-    std::lock_guard<std::mutex> lock(planner_mutex_);
-    if (plan_ready_) {
-      plan_ready_ = false;
-      if (controller_->setPlan(latest_plan_)) {
-        have_plan_ = true;
-        if (state_ == State::kPlanning) state_ = State::kControlling;
-      } else {
-        ROS_ERROR_THROTTLE(1.0, "move_base: the local planner rejected the global plan");
-        plan_failed_ = true;
-      }
-    }
-    plan_failed = plan_failed_;
-    if ((state_ == State::kPlanning || plan_failed) && (now - last_valid_plan_).toSec() > planner_patience_ &&
-        state_ != State::kClearing) {
-      ROS_WARN("move_base: no valid plan for %.1f s (planner_patience)", (now - last_valid_plan_).toSec());
-      state_ = State::kClearing;
-      trigger_ = Trigger::kPlanning;
-      run_planner_ = false;
+    std::lock_guard<std::mutex> lock(mutex_);
+    finishing = navigator_->finishing();
+  }
+  // While finishing the goal's result is out (or the robot brakes for a preemption): no feedback, no
+  // sensor check; the navigator only brakes.
+  bool local_current = true, global_current = true;
+  if (!finishing) {
+    move_base_msgs::MoveBaseFeedback feedback;
+    if (global_costmap_->getRobotPose(feedback.base_position)) server_->publishFeedback(feedback);
+    local_current = local_costmap_->isCurrent();
+    global_current = global_costmap_->isCurrent();
+  }
+  CycleOutput out;
+  {
+    // The controller plugin runs under the lock: the planner thread only waits for it to store a plan.
+    std::lock_guard<std::mutex> lock(mutex_);
+    out = navigator_->cycle(ros::Time::now().toSec(), local_current && global_current);
+  }
+  publishCommand(out.command);
+  logNotes(out.notes, local_current, global_current);
+  if (out.recovery) {
+    ROS_WARN("move_base: running recovery behaviour %s", recovery_names_[*out.recovery].c_str());
+    recoveries_[*out.recovery]->runBehavior();
+    std::lock_guard<std::mutex> lock(mutex_);
+    navigator_->recoveryDone(ros::Time::now().toSec());
+  }
+  planner_cv_.notify_all();
+  if (out.result) {
+    switch (out.result->status) {
+      case GoalStatus::kSucceeded:
+        server_->setSucceeded(move_base_msgs::MoveBaseResult(), out.result->message);
+        break;
+      case GoalStatus::kAborted:
+        ROS_ERROR("move_base: %s", out.result->message.c_str());
+        server_->setAborted(move_base_msgs::MoveBaseResult(), out.result->message);
+        break;
+      case GoalStatus::kPreempted:
+        server_->setPreempted();
+        break;
     }
   }
-
-  switch (state_) {
-    case State::kPlanning:
-      publishBrake();
-      return false;
-    case State::kControlling: {
-      if (controller_->isGoalReached()) {
-        publishBrake();  // the caller brakes on to standstill within the limits
-        stopPlanner();
-        finish_message_ = "goal reached";
-        server_->setSucceeded(move_base_msgs::MoveBaseResult(), finish_message_);
-        return true;
-      }
-      if (plan_failed || !have_plan_) {
-        // Never drive on along an outdated plan: brake until the planner delivers again.
-        ROS_WARN_THROTTLE(1.0, "move_base: global planning failed; braking");
-        publishBrake();
-        return false;
-      }
-      geometry_msgs::Twist cmd;
-      if (controller_->computeVelocityCommands(cmd)) {
-        const Twist2D wanted{cmd.linear.x, cmd.angular.z};
-        if (isFinite(wanted)) {
-          publishCommand(limitAcceleration(last_cmd_, wanted, acc_lim_x_, acc_lim_theta_, 1.0 / controller_frequency_));
-          last_valid_control_ = now;
-          recovery_index_ = 0;
-          return false;
-        }
-        ROS_ERROR_THROTTLE(1.0, "move_base: the local planner returned a non-finite command; braking");
-      }
-      publishBrake();
-      if ((now - last_valid_control_).toSec() > controller_patience_) {
-        ROS_WARN("move_base: no valid control for %.1f s (controller_patience)", (now - last_valid_control_).toSec());
-        state_ = State::kClearing;
-        trigger_ = Trigger::kControlling;
-      }
-      return false;
-    }
-    case State::kClearing: {
-      publishBrake();
-      if (!isStopped(last_cmd_)) return false;  // recover at standstill
-      if (!recovery_behavior_enabled_ || recovery_index_ >= recoveries_.size()) {
-        finish_message_ = trigger_ == Trigger::kPlanning
-                              ? "Failed to find a valid plan. Even after executing recovery behaviors."
-                              : "Failed to find a valid control. Even after executing recovery behaviors.";
-        ROS_ERROR("move_base: %s", finish_message_.c_str());
-        stopPlanner();
-        server_->setAborted(move_base_msgs::MoveBaseResult(), finish_message_);
-        return true;
-      }
-      ROS_WARN("move_base: running recovery behaviour %s", recovery_names_[recovery_index_].c_str());
-      recoveries_[recovery_index_]->runBehavior();
-      ++recovery_index_;
-      controller_->reset();
-      {
-        std::lock_guard<std::mutex> lock(planner_mutex_);
-        run_planner_ = true;
-        plan_failed_ = false;
-        last_valid_plan_ = ros::Time::now();
-      }
-      planner_cv_.notify_all();
-      last_valid_control_ = ros::Time::now();
-      state_ = State::kPlanning;
-      return false;
-    }
-  }
-  return false;
+  return out.done;
 }
 
 void MoveBase::executeCb(const move_base_msgs::MoveBaseGoalConstPtr& goal) {
@@ -373,49 +335,44 @@ void MoveBase::executeCb(const move_base_msgs::MoveBaseGoalConstPtr& goal) {
     server_->setAborted(move_base_msgs::MoveBaseResult(), "goal rejected: " + error);
     return;
   }
-  ros::Rate rate(controller_frequency_);
+  double controller_frequency;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    controller_frequency = navigator_->config().controller_frequency;
+  }
+  ros::Rate rate(controller_frequency);
   while (nh_.ok() && !shutdown_) {
-    if (server_->isPreemptRequested()) {
+    bool finishing;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      finishing = navigator_->finishing();
+    }
+    // A goal that is over (braking to standstill) takes no preemption: a new goal waits for the next call.
+    if (!finishing && server_->isPreemptRequested()) {
       if (server_->isNewGoalAvailable()) {
         const auto next = server_->acceptNewGoal();
         if (!acceptGoal(next->target_pose, true, error)) {
-          ROS_ERROR("move_base: goal rejected: %s", error.c_str());
-          stopPlanner();
-          server_->setAborted(move_base_msgs::MoveBaseResult(), "goal rejected: " + error);
-          while (!isStopped(last_cmd_) && nh_.ok()) {
-            publishBrake();
-            rate.sleep();
-          }
-          return;
+          std::lock_guard<std::mutex> lock(mutex_);
+          navigator_->abort("goal rejected: " + error);
         }
       } else {
-        stopPlanner();
-        while (!isStopped(last_cmd_) && nh_.ok()) {
-          publishBrake();
-          rate.sleep();
-        }
-        publishCommand(Twist2D());
-        server_->setPreempted();
-        return;
+        std::lock_guard<std::mutex> lock(mutex_);
+        navigator_->cancel();
       }
     }
     const ros::WallTime cycle_start = ros::WallTime::now();
-    if (executeCycle()) {
-      // Finished (succeeded or aborted): make sure the robot ends at standstill.
-      while (!isStopped(last_cmd_) && nh_.ok()) {
-        publishBrake();
-        rate.sleep();
-      }
-      publishCommand(Twist2D());
-      return;
-    }
+    if (runCycle()) return;
     const double took = (ros::WallTime::now() - cycle_start).toSec();
-    if (missedRate(took, controller_frequency_))
+    if (missedRate(took, controller_frequency))
       ROS_WARN_THROTTLE(5.0, "move_base: control loop missed its desired rate of %.2f Hz (the cycle took %.3f s)",
-                        controller_frequency_, took);
+                        controller_frequency, took);
     rate.sleep();
   }
-  stopPlanner();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    navigator_->halt();
+  }
+  planner_cv_.notify_all();
   publishCommand(Twist2D());
   if (server_->isActive()) server_->setAborted(move_base_msgs::MoveBaseResult(), "navigator shutting down");
 }

@@ -1,6 +1,7 @@
 #include "carolo_navigation/recovery_behaviors.h"
 
 #include <carolo_costmap/costmap_2d_ros.h>
+#include <carolo_params/params.h>
 #include <std_srvs/Trigger.h>
 
 namespace carolo_navigation {
@@ -11,12 +12,10 @@ void ClearCostmapRecovery::initialize(std::string name, tf2_ros::Buffer*, carolo
   global_ = global_costmap;
   local_ = local_costmap;
   ros::NodeHandle nh("~/" + name);
-  nh.param<std::string>("affected_maps", affected_maps_, affected_maps_);
-  if (affected_maps_ != "global" && affected_maps_ != "local" && affected_maps_ != "both") {
-    ROS_ERROR("%s/affected_maps must be global, local or both (got %s); using both", nh.getNamespace().c_str(),
-              affected_maps_.c_str());
-    affected_maps_ = "both";
-  }
+  affected_maps_ = carolo_params::read<std::string>(nh, "affected_maps", "both");
+  if (affected_maps_ != "global" && affected_maps_ != "local" && affected_maps_ != "both")
+    throw carolo_params::ParameterError("parameter '" + nh.resolveName("affected_maps") + "' = " + affected_maps_ +
+                                        " is not one of global, local, both");
 }
 
 bool ClearCostmapRecovery::runBehavior() {
@@ -30,11 +29,11 @@ void ResetLayerRecovery::initialize(std::string name, tf2_ros::Buffer*, carolo_c
                                     carolo_costmap::Costmap2DROS*) {
   name_ = name;
   ros::NodeHandle nh("~/" + name);
-  std::string service = "global_costmap/dynamic_layer/reset";
-  nh.param<std::string>("service", service, service);
+  const std::string service = carolo_params::read<std::string>(nh, "service", "global_costmap/dynamic_layer/reset");
+  if (service.empty()) throw carolo_params::ParameterError("parameter '" + nh.resolveName("service") + "' is empty");
   // Relative names are below the navigator's private namespace, where its costmaps live.
   service_ = ros::NodeHandle("~").resolveName(service);
-  nh.param("service_timeout", timeout_, timeout_);
+  timeout_ = carolo_params::readInRange(nh, "service_timeout", 1.0, 0.0, 60.0);
 }
 
 bool ResetLayerRecovery::runBehavior() {
@@ -56,6 +55,11 @@ std::unique_ptr<carolo_nav_core::RecoveryBehavior> makeRecovery(const std::strin
     return std::make_unique<ClearCostmapRecovery>();
   if (type == "carolo_navigation/ResetLayerRecovery") return std::make_unique<ResetLayerRecovery>();
   return nullptr;
+}
+
+std::string knownRecoveryTypes() {
+  return "carolo_navigation/ClearCostmapRecovery, clear_costmap_recovery/ClearCostmapRecovery, "
+         "carolo_navigation/ResetLayerRecovery";
 }
 
 }  // namespace carolo_navigation

@@ -9,10 +9,10 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
-from carolo_testing.bench_util import run_cpp_bench
+from carolo_course.track import load_track
 from carolo_sim.camera import RoadTexture
 from carolo_sim.camera_scene import store_texture
-from carolo_course.track import load_track
+from carolo_testing.bench_util import run_cpp_bench
 
 GOAL_MS = 3.3
 

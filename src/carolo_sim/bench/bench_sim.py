@@ -22,10 +22,10 @@ from pathlib import Path
 
 import rosgraph
 import rospy
+from carolo_sim.ros_time import drop_own_clock_subscription
 from carolo_testing.bench_util import find_bench_binary, machine, node_pid, process_cpu_seconds, write_result
 from carolo_testing.session import LaunchSession
 from carolo_testing.waiting import wait_until
-from carolo_sim.ros_time import drop_own_clock_subscription
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo, Image, Imu, JointState, LaserScan
 from std_msgs.msg import String

@@ -20,11 +20,11 @@ import roslib.packages
 import rospkg
 import rospy
 import rostest
-from carolo_testing.waiting import wait_until
-from carolo_sim.camera_scene import camera_scene, renderer_from_scene
 from carolo_course.config import load_robot_config
 from carolo_course.geometry import matrix_to_quat, planar, rpy_to_matrix
 from carolo_course.track import load_scenario
+from carolo_sim.camera_scene import camera_scene, renderer_from_scene
+from carolo_testing.waiting import wait_until
 from geometry_msgs.msg import Pose, PoseArray
 from sensor_msgs.msg import CameraInfo, Image
 

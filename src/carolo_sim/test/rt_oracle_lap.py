@@ -8,8 +8,8 @@ import unittest
 
 import rospy
 import rostest
-from carolo_testing.lap_monitor import LapProgress
 from carolo_course.track import load_scenario
+from carolo_testing.lap_monitor import LapProgress
 from nav_msgs.msg import Odometry
 
 ROBOT_WIDTH = 0.449

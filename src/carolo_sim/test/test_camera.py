@@ -5,10 +5,10 @@ import math
 
 import numpy as np
 import pytest
-from carolo_sim.camera import MARKING_GRAY, ROAD_GRAY, CameraRenderer, PinholeCamera, RoadTexture
 from carolo_course.config import RobotConfig
 from carolo_course.geometry import planar, rpy_to_matrix
 from carolo_course.track import Obstacle, Track, load_track
+from carolo_sim.camera import MARKING_GRAY, ROAD_GRAY, CameraRenderer, PinholeCamera, RoadTexture
 from carolo_sim.world import SimWorld
 
 OPTICAL = rpy_to_matrix(-math.pi / 2, 0, -math.pi / 2)
@@ -166,8 +166,8 @@ def test_sky_is_exactly_the_pixels_whose_ray_does_not_descend(cfg: RobotConfig, 
 
 def test_camera_scene_round_trip_draws_the_same_frame(cfg: RobotConfig, tmp_path) -> None:
     """The scene parameter (texture file + model) rebuilds the renderer the simulator's course implies."""
-    from carolo_sim.camera_scene import camera_scene, renderer_from_scene
     from carolo_course.track import load_scenario
+    from carolo_sim.camera_scene import camera_scene, renderer_from_scene
     sc = load_scenario("obstacles_right")
     cfg.camera.noise_sigma = 0.0
     scene = camera_scene(sc, cfg, seed=0, cache_dir=tmp_path)
@@ -184,15 +184,17 @@ def test_camera_scene_round_trip_draws_the_same_frame(cfg: RobotConfig, tmp_path
 
 
 @pytest.mark.parametrize(("field", "value", "message"), [
-    ("texture", "/nonexistent.png", "camera_scene/texture"),
-    ("hfov", "wide", "camera_scene/hfov"),
-    ("obstacles", [[1.0, 2.0]], "camera_scene/obstacles[0]"),
-    ("dark_windows", [[1.0, "x"]], "camera_scene/dark_windows[0]"),
+    ("texture", "/nonexistent.png", "camera_scene: field 'texture': cannot read"),
+    ("hfov", "wide", "camera_scene: field 'hfov': expected a finite number, got 'wide'"),
+    ("obstacles", [[1.0, 2.0]], "camera_scene: field 'obstacles[0]': expected at least 6 items"),
+    ("dark_windows", [[1.0, "x"]], "camera_scene: field 'dark_windows[0][1]': expected a finite number"),
+    ("colour", "red", "camera_scene: field 'colour': unknown field"),
+    ("seed", None, "camera_scene: field 'seed': expected an integer, got None"),
 ])
 def test_bad_camera_scene_names_the_field(cfg: RobotConfig, tmp_path, field: str, value: object,
                                           message: str) -> None:
-    from carolo_sim.camera_scene import camera_scene, renderer_from_scene
     from carolo_course.track import load_scenario
+    from carolo_sim.camera_scene import camera_scene, renderer_from_scene
     scene = camera_scene(load_scenario("default"), cfg, seed=0, cache_dir=tmp_path)
     scene[field] = value
     with pytest.raises(ValueError, match=message.replace("[", r"\[").replace("]", r"\]")):
@@ -203,8 +205,8 @@ def test_camera_scene_falls_back_to_the_temp_dir_when_ros_home_is_not_writable(
         cfg: RobotConfig, tmp_path, monkeypatch) -> None:
     import tempfile
 
-    from carolo_sim.camera_scene import camera_scene
     from carolo_course.track import load_scenario
+    from carolo_sim.camera_scene import camera_scene
     blocker = tmp_path / "not_a_dir"
     blocker.write_text("")
     monkeypatch.setenv("ROS_HOME", str(blocker))  # mkdir of ROS_HOME/carolo_sim fails

@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 from carolo_course.config import RobotConfig
-from carolo_sim.lidar import LidarModel
 from carolo_course.track import load_scenario
+from carolo_sim.lidar import LidarModel
 from carolo_sim.world import Box, SimWorld
 
 

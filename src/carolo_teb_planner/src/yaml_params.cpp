@@ -228,7 +228,8 @@ class Parser {
     while (end < text.size()) {
       const char c = text[end];
       if (in_flow && (c == ',' || c == ']' || c == '}')) break;
-      if (in_flow && c == ':' && (end + 1 == text.size() || std::string(" ,]}").find(text[end + 1]) != std::string::npos))
+      if (in_flow && c == ':' &&
+          (end + 1 == text.size() || std::string(" ,]}").find(text[end + 1]) != std::string::npos))
         break;
       ++end;
     }

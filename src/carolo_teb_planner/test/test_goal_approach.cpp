@@ -5,18 +5,19 @@
 #include <cmath>
 
 #include "carolo_teb_planner/goal_approach.h"
+#include "carolo_teb_planner/read_teb_config.h"
+#include "carolo_teb_planner/yaml_params.h"
 
+using carolo_teb_planner::readTebConfig;
 using carolo_teb_planner::TebConfig;
 using carolo_teb_planner::turnOnTheSpot;
 using carolo_teb_planner::Velocity;
+using carolo_teb_planner::YamlParams;
 
 namespace {
+// The deployed configuration (carolo_bringup/config/navigation.yaml, path from CMake).
 TebConfig config() {
-  TebConfig c;
-  c.max_vel_theta = 1.2;
-  c.acc_lim_theta = 1.5;
-  c.acc_lim_x = 0.5;
-  return c;
+  return readTebConfig(YamlParams::load(CAROLO_NAVIGATION_YAML, "TebLocalPlannerROS"));
 }
 
 // Integrates the commands until the heading error is within tol and the robot is still.

@@ -1,5 +1,6 @@
 // TEB core in closed loop with an ideal unicycle: limits, via-points, obstacles, car-like radius,
-// feasibility fallbacks and the loop/oscillation guards. References are analytic geometry.
+// feasibility fallbacks and the loop/oscillation guards, with the deployed configuration.
+// References are analytic geometry.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "carolo_teb_planner/read_teb_config.h"
 #include "carolo_teb_planner/teb_planner.h"
+#include "carolo_teb_planner/yaml_params.h"
 
 using namespace carolo_teb_planner;
 using carolo_nav_core::CostGridView;
@@ -141,28 +144,16 @@ void expectCommandsWithinLimits(const DriveRun& run, const TebConfig& c, double 
   }
 }
 
-TebConfig thesisConfig() {
-  TebConfig c;  // the thesis's teb configuration (original-stack.md)
-  c.max_global_plan_lookahead_dist = 2.0;
-  c.global_plan_viapoint_sep = 0.5;
-  c.weight_viapoint = 5.0;
-  c.dt_ref = 0.3;
-  c.max_vel_x = 0.7;
-  c.max_vel_x_backwards = 0.2;
-  c.max_vel_theta = 0.3;
-  c.acc_lim_x = 0.5;
-  c.acc_lim_theta = 0.3;
-  c.min_obstacle_dist = 0.25;
-  c.weight_obstacle = 200;
-  c.weight_kinematics_nh = 1000;
-  c.weight_kinematics_forward_drive = 900;
-  return c;
+// The deployed configuration: carolo_bringup/config/navigation.yaml's TebLocalPlannerROS (path from
+// CMake). Tests change values by name where they need another robot or scenario.
+TebConfig deployedConfig() {
+  return readTebConfig(YamlParams::load(CAROLO_NAVIGATION_YAML, "TebLocalPlannerROS"));
 }
 
 }  // namespace
 
 TEST(TebPlanner, StraightPlanIsFollowedWithinLimits) {
-  TebConfig c = thesisConfig();
+  TebConfig c = deployedConfig();
   TebPlanner planner(c);
   Grid grid;
   const auto plan = straightPlan(6.0);
@@ -179,7 +170,7 @@ TEST(TebPlanner, StraightPlanIsFollowedWithinLimits) {
 }
 
 TEST(TebPlanner, CurvedPlanIsFollowedViaPoints) {
-  TebConfig c = thesisConfig();
+  TebConfig c = deployedConfig();
   c.max_vel_theta = 0.5;
   TebPlanner planner(c);
   Grid grid;
@@ -196,7 +187,7 @@ TEST(TebPlanner, CurvedPlanIsFollowedViaPoints) {
 }
 
 TEST(TebPlanner, KeepsMinObstacleDistNextToThePlan) {
-  TebConfig c = thesisConfig();
+  TebConfig c = deployedConfig();
   TebPlanner planner(c);
   Grid grid;
   grid.box(2.4, 0.08, 2.8, 0.5);  // 0.08 m beside the planned line
@@ -215,7 +206,7 @@ TEST(TebPlanner, KeepsMinObstacleDistNextToThePlan) {
 }
 
 TEST(TebPlanner, CircularFootprintKeepsClearanceFromItsEdge) {
-  TebConfig c = thesisConfig();
+  TebConfig c = deployedConfig();
   c.footprint_model.type = FootprintModel::Type::kCircular;
   c.footprint_model.radius = 0.2245;
   c.min_obstacle_dist = 0.1;
@@ -231,7 +222,7 @@ TEST(TebPlanner, CircularFootprintKeepsClearanceFromItsEdge) {
 
 namespace {
 TebConfig carLikeConfig() {
-  TebConfig c = thesisConfig();
+  TebConfig c = deployedConfig();
   c.min_turning_radius = 1.0;
   c.wheelbase = 0.4;
   c.max_vel_theta = 0.7;
@@ -282,7 +273,7 @@ TEST(TebPlanner, CarLikeNeverTurnsTighterThanItsRadiusOnASharpCorner) {
 }
 
 TEST(TebPlanner, BlockedPathFallsBackThenBrakesWithinAccLimits) {
-  TebConfig c = thesisConfig();
+  TebConfig c = deployedConfig();
   TebPlanner planner(c);
   Grid grid;
   grid.box(0.6, -5.0, 0.8, 5.0);  // a wall across the whole corridor
@@ -302,7 +293,7 @@ TEST(TebPlanner, BlockedPathFallsBackThenBrakesWithinAccLimits) {
 }
 
 TEST(TebPlanner, FeasibilityCheckRejectsLoopsAndAcceptsAStraightBand) {
-  TebConfig c = thesisConfig();
+  TebConfig c = deployedConfig();
   TebPlanner planner(c);
   TimedElasticBand straight, loop, spin;
   for (int i = 0; i < 8; ++i) straight.poses.push_back({0.2 * i, 0.0, 0.0});
@@ -330,7 +321,7 @@ TEST(TebPlanner, FeasibilityCheckRejectsLoopsAndAcceptsAStraightBand) {
 // Regression: the extra-rotation guard summed |turn| over the band, so the optimiser's heading
 // jitter (hundredths of a radian per pose) alone exceeded max_extra_turn on long straight bands.
 TEST(TebPlanner, FeasibilityCheckIgnoresHeadingJitterButNotABackAndForthSweep) {
-  TebConfig c = thesisConfig();
+  TebConfig c = deployedConfig();
   TebPlanner planner(c);
   const double jitter = 0.03;
   TimedElasticBand jittery;
@@ -412,14 +403,4 @@ TEST(FootprintModel, PolygonDistanceMatchesBruteForce) {
   }
   EXPECT_LT(fp.distance(0, 0, 0, 0.1, 0.0), 0.0);  // inside
   EXPECT_NEAR(fp.boundingRadius(), 0.4, 1e-12);
-}
-
-TEST(TebConfig, ValidateNamesTheBadParameter) {
-  TebConfig c;
-  EXPECT_TRUE(c.validate().empty());
-  c.max_vel_x = -1;
-  EXPECT_NE(c.validate().find("max_vel_x"), std::string::npos);
-  c = TebConfig();
-  c.footprint_model.type = FootprintModel::Type::kPolygon;
-  EXPECT_NE(c.validate().find("footprint_model/vertices"), std::string::npos);
 }

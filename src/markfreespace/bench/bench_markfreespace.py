@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Times markfreespace's per-scan work (683-beam scan + curved road -> the three outputs' points)."""
+"""Times markfreespace's per-scan work (a scan of the robot config's lidar + curved road -> the three
+outputs' points)."""
 from __future__ import annotations
 
 import json
@@ -7,6 +8,7 @@ import os
 import time
 
 import numpy as np
+from carolo_course.config import load_robot_config
 from carolo_testing.bench_util import cpu_model, workspace_root
 
 from markfreespace import core
@@ -15,16 +17,20 @@ from markfreespace import core
 def main() -> None:
     lines = [core.Line((offset, 0.0, 0.1), 0.0, 2.5, True) for offset in (1.35, 0.45, -0.45)]
     road = core.Road(True, *lines, 0.9, 0.9)
+    robot = load_robot_config(workspace_root() / "src" / "carolo_description" / "config" / "arlobot.yaml")
+    lidar_cfg = robot.lidar
+    increment = (lidar_cfg.angle_max - lidar_cfg.angle_min) / (lidar_cfg.samples - 1)
     rng = np.random.default_rng(0)
-    ranges = rng.uniform(0.3, 4.5, 683)
-    ranges[rng.random(683) < 0.05] = np.nan
+    ranges = rng.uniform(0.3, 4.5, lidar_cfg.samples)
+    ranges[rng.random(lidar_cfg.samples) < 0.05] = np.nan
     matrix = np.eye(4)
-    matrix[0, 3] = 0.175
+    matrix[0, 3] = robot.geometry.lidar_x
     params = core.Params(InflPointDistance=0.25)
     times = []
     for _ in range(500):
         start = time.perf_counter()
-        lidar, _ = core.scan_points(ranges, -2.0944, 2 * 2.0944 / 682, 0.09, 4.0)
+        lidar, _ = core.scan_points(ranges, lidar_cfg.angle_min, increment, lidar_cfg.range_min,
+                                    lidar_cfg.range_max)
         lidar_xyz = core.transform_points(lidar, matrix)
         core.marking_points(road, params.sample_step)
         core.slam_road_points(road, params.sample_step)
@@ -33,7 +39,7 @@ def main() -> None:
     ms = np.array(times) * 1000.0
     result = {
         "benchmark": "markfreespace",
-        "what": "core work per scan: 683 beams, curved road, InflPointDistance 0.25",
+        "what": f"core work per scan: {lidar_cfg.samples} beams, curved road, InflPointDistance 0.25",
         "mean_ms": round(float(ms.mean()), 4),
         "median_ms": round(float(np.median(ms)), 4),
         "p95_ms": round(float(np.percentile(ms, 95)), 4),

@@ -17,12 +17,12 @@ import rospkg
 import rospy
 import rostest
 import tf2_ros
+from carolo_course.config import load_robot_config
 from geometry_msgs.msg import TransformStamped
 from rosgraph_msgs.msg import Log
 from sensor_msgs import point_cloud2
 from sensor_msgs.msg import LaserScan, PointCloud, PointCloud2
 
-from carolo_course.config import load_robot_config
 from carolo_msgs.msg import Road, RoadLine
 
 ROBOT = load_robot_config(Path(rospkg.RosPack().get_path("carolo_description")) / "config" / "arlobot.yaml")

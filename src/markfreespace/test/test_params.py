@@ -7,9 +7,9 @@ from typing import Any
 
 import pytest
 import yaml
-from carolo_params import ParameterError
 from carolo_params.ros import checked
 
+from carolo_params import ParameterError
 from markfreespace import core, params
 from markfreespace.cfg import MarkFreeSpaceConfig
 

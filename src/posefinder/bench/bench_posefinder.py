@@ -3,13 +3,9 @@
 point density: a straight, the 2 m hairpin and the 5 m curve, 1 cm noise."""
 from __future__ import annotations
 
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
-
-
 from carolo_testing.bench_util import machine, write_result
 from posefinder.core import LineInput, Params, PoseFinder, RoadInput
 from posefinder.geometry import Pose2D

@@ -107,6 +107,10 @@ class PoseFinderNodeTest(unittest.TestCase):
         n = len(self.goals)
         goals = self.wait_goals(n + 4, 10.0)
         self.check_ahead(goals[n + 1:n + 4], 2.5)
+        # inside the .cfg's ranges but above GoalDist: rejected, the old values stay
+        answer = client.update_configuration({"min_goal_dist": 3.0})
+        self.assertEqual((answer["min_goal_dist"], answer["GoalDist"]), (1.0, 2.5))
+        self.assertEqual(client.get_configuration(timeout=5)["min_goal_dist"], 1.0)
         # the road stops: predicted goals for prediction_timeout (1.5 s), then a cancel, then none
         self.publish_road = False
         t_stop = rospy.get_time()

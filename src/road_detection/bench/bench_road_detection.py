@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Latency camera message -> roadDetection/road of the road_detection node at 640x480 and 30 Hz,
+"""Latency camera message -> roadDetection/road of the road_detection node at the robot camera's size and 30 Hz,
 and the node's CPU share. Rendered frames along the default course are published with their tf
 (static camera pose, odom -> base_footprint) on a private master; the in-process chain alone is
 timed too (CPU time per frame)."""
@@ -15,17 +15,16 @@ import numpy as np
 import rosgraph
 import rospy
 import tf2_ros
+from carolo_sim.synthetic import SyntheticCamera
 from carolo_testing.bench_util import cpu_model, node_pid, process_cpu_seconds, workspace_root
 from carolo_testing.session import LaunchSession
 from geometry_msgs.msg import TransformStamped
 from road_detection.pipeline import RoadDetector
-from carolo_sim.synthetic import SyntheticCamera
 from sensor_msgs.msg import CameraInfo, Image
 
 from carolo_msgs.msg import Road
 
-RATE = 30.0
-FRAMES = 450            # 15 s of camera at 30 Hz
+FRAMES = 450            # 15 s of camera at 30 Hz (the robot config's camera rate)
 WARMUP = 30
 
 
@@ -41,18 +40,19 @@ def transform(parent: str, child: str, T: np.ndarray, stamp: rospy.Time) -> Tran
 
 def render_frames(cam: SyntheticCamera) -> list[tuple[np.ndarray, np.ndarray]]:
     out = []
-    for s in np.arange(FRAMES) * 0.7 / RATE + 20.0:  # the straight into the hairpin and through it
+    for s in np.arange(FRAMES) * 0.7 / cam.cfg.camera.rate + 20.0:  # the straight into the hairpin and through it
         T = cam.pose_on_track(float(s), -0.45)
         out.append((T, cam.render(T)))
     return out
 
 
 def in_process(cam: SyntheticCamera, frames: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
-    det = RoadDetector(cam.K, 640, 480, cam.T_base_cam)
+    c = cam.camera
+    det = RoadDetector(cam.K, c.width, c.height, cam.T_base_cam)
     prev, ms = None, []
     for T, img in frames:
         t0 = time.process_time()
-        det.process(img, "rgb8", 640, 480, 1920, None if prev is None else np.linalg.inv(prev) @ T)
+        det.process(img, "rgb8", c.width, c.height, 3 * c.width, None if prev is None else np.linalg.inv(prev) @ T)
         ms.append(1000 * (time.process_time() - t0))
         prev = T
     return np.array(ms[WARMUP:])
@@ -61,7 +61,9 @@ def in_process(cam: SyntheticCamera, frames: list[tuple[np.ndarray, np.ndarray]]
 def through_ros(cam: SyntheticCamera, frames: list[tuple[np.ndarray, np.ndarray]]) -> dict:
     log = workspace_root() / "logs" / "bench_road_detection.log"
     log.parent.mkdir(parents=True, exist_ok=True)
-    args = {"launch_prefix": os.environ["ROAD_BENCH_PREFIX"]} if os.environ.get("ROAD_BENCH_PREFIX") else {}
+    args = {"config": str(workspace_root() / "src" / "carolo_bringup" / "config" / "road_detection.yaml")}
+    if os.environ.get("ROAD_BENCH_PREFIX"):
+        args["launch_prefix"] = os.environ["ROAD_BENCH_PREFIX"]
     with LaunchSession("road_detection", "road_detection.launch", args, log) as sess:
         deadline = time.monotonic() + 30
         while not rosgraph.is_master_online(sess.uri):
@@ -83,7 +85,8 @@ def through_ros(cam: SyntheticCamera, frames: list[tuple[np.ndarray, np.ndarray]
                 recv[msg.header.stamp.to_sec()] = time.perf_counter()
 
         rospy.Subscriber("roadDetection/road", Road, on_road, queue_size=50, tcp_nodelay=True)
-        info = CameraInfo(width=640, height=480, K=cam.K.flatten().tolist(), distortion_model="plumb_bob")
+        c = cam.camera
+        info = CameraInfo(width=c.width, height=c.height, K=cam.K.flatten().tolist(), distortion_model="plumb_bob")
         info.header.frame_id = "camera_optical_frame"
         pub_info.publish(info)
         deadline = time.monotonic() + 30
@@ -92,10 +95,10 @@ def through_ros(cam: SyntheticCamera, frames: list[tuple[np.ndarray, np.ndarray]
         pid = node_pid("/road_detection")
         msgs = []
         for T, img in frames:
-            m = Image(height=480, width=640, encoding="rgb8", step=1920, data=img.tobytes())
+            m = Image(height=c.height, width=c.width, encoding="rgb8", step=3 * c.width, data=img.tobytes())
             m.header.frame_id = "camera_optical_frame"
             msgs.append((T, m))
-        period = 1.0 / RATE
+        period = 1.0 / cam.cfg.camera.rate
         t_next = time.perf_counter()
         cpu0 = wall0 = None
         for k, (T, m) in enumerate(msgs):
@@ -135,7 +138,8 @@ def main() -> None:
     lat = ros["latency_ms"]
     result = {
         "benchmark": "road_detection",
-        "what": "640x480 rgb8 at 30 Hz, default course (straight + hairpin), node on its own master",
+        "what": f"{cam.camera.width}x{cam.camera.height} rgb8 at {cam.cfg.camera.rate:g} Hz, default course "
+                "(straight + hairpin), node on its own master",
         "latency_median_ms": round(float(np.median(lat)), 3),
         "latency_p95_ms": round(float(np.percentile(lat, 95)), 3),
         "frames_sent": ros["sent"], "roads_received": ros["received"],

@@ -1,6 +1,7 @@
 <launch>
   <!-- Road detection on the camera: roadDetection/road plus each stage's output under ~ -->
-  <arg name="config" default="$(find road_detection)/config/road_detection.yaml"/>
+  <!-- the parameter file, e.g. $(find carolo_bringup)/config/road_detection.yaml (the deployed one) -->
+  <arg name="config"/>
   <arg name="record_csv" default=""/>      <!-- road_record_evaluation CSV (empty: log only) -->
   <arg name="launch_prefix" default=""/>   <!-- of road_detection (profilers, gdb) -->
 

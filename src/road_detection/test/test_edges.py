@@ -1,14 +1,15 @@
 """Edge detection on rendered frames: projected edge pixels lie on the true markings."""
 import numpy as np
 import pytest
-from road_detection.edges import EdgeDetector, ImageFormatError, to_gray
 from carolo_course.road_truth import MarkingTruth
+from road_detection.edges import EdgeDetector, ImageFormatError, to_gray
 from road_detection.ground_lookup import GroundLookup
 
 
 @pytest.fixture(scope="module")
 def parts(cam_default):
-    lk = GroundLookup(cam_default.K, 640, 480, cam_default.T_base_cam)
+    c = cam_default.camera  # the robot config's camera (width x height)
+    lk = GroundLookup(cam_default.K, c.width, c.height, cam_default.T_base_cam)
     return lk, EdgeDetector(lk), MarkingTruth(cam_default.scenario.track)
 
 
@@ -40,10 +41,10 @@ def test_dashed_middle_shows_its_gaps(cam_clean, parts):
     assert np.mean(phase < dash + 0.03) > 0.98   # no middle points inside the gaps
 
 
-def test_uniform_images_have_no_edges(parts):
+def test_uniform_images_have_no_edges(parts, cam_default):
     lk, ed, _ = parts
     for value in (0, 255, 128):
-        gray = np.full((480, 640), value, np.uint8)
+        gray = np.full((cam_default.camera.height, cam_default.camera.width), value, np.uint8)
         assert ed.detect(ed.crop(gray)).max() == 0
 
 
@@ -72,6 +73,7 @@ def test_bad_images_are_named(kw, match):
         to_gray(**args)
 
 
-def test_image_size_must_match_camera_info(parts):
-    with pytest.raises(ImageFormatError, match="camera_info says 640x480"):
-        parts[1].crop(np.zeros((240, 320), np.uint8))
+def test_image_size_must_match_camera_info(parts, cam_default):
+    c = cam_default.camera
+    with pytest.raises(ImageFormatError, match=f"camera_info says {c.width}x{c.height}"):
+        parts[1].crop(np.zeros((c.height // 2, c.width // 2), np.uint8))

@@ -1,4 +1,5 @@
-"""The evaluation itself: a road built from the true markings scores zero error, swapped labels are caught; the recording evaluation and the odometry buffer."""
+"""The evaluation itself: a road built from the true markings scores zero error, swapped labels are
+caught; the recording evaluation and the odometry buffer."""
 import numpy as np
 from carolo_course.road_truth import Accumulator, MarkingTruth, evaluate_frame
 from road_detection.record_evaluation import RecordEvaluation

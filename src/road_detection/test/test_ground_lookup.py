@@ -52,14 +52,15 @@ def test_camera_below_ground_is_rejected(cam_clean):
     T = cam_clean.T_base_cam.copy()
     T[2, 3] = -0.1
     with pytest.raises(ValueError, match="above the ground"):
-        GroundLookup(cam_clean.K, 640, 480, T)
+        GroundLookup(cam_clean.K, cam_clean.camera.width, cam_clean.camera.height, T)
 
 
 def test_camera_looking_at_the_sky_is_rejected(cam_clean):
     flip = np.eye(4)
     flip[:3, :3] = [[1, 0, 0], [0, math.cos(math.pi), -math.sin(math.pi)], [0, math.sin(math.pi), math.cos(math.pi)]]
     with pytest.raises(ValueError, match="no image pixel sees the ground"):
-        GroundLookup(cam_clean.K, 640, 480, cam_clean.T_base_cam @ flip)
+        GroundLookup(cam_clean.K, cam_clean.camera.width, cam_clean.camera.height,
+                     cam_clean.T_base_cam @ flip)
 
 
 def test_bad_crop_is_named():

@@ -3,21 +3,27 @@ import math
 
 import numpy as np
 import pytest
-from road_detection.edges import ImageFormatError
 from carolo_course.road_truth import MarkingTruth, evaluate_frame
+from road_detection.edges import ImageFormatError
 from road_detection.pipeline import RoadDetector
 
 VIEW = (0.3, 2.6)
 
 
 def detector(cam):
-    return RoadDetector(cam.K, 640, 480, cam.T_base_cam)
+    return RoadDetector(cam.K, cam.camera.width, cam.camera.height, cam.T_base_cam)
+
+
+def process_rgb(det, cam, img, inc=None):
+    """An rgb8 frame of the robot config's camera size through the detector."""
+    c = cam.camera
+    return det.process(img, "rgb8", c.width, c.height, 3 * c.width, inc)
 
 
 def detect(cam, T, det=None, inc=None, obstacles=None):
     det = det or detector(cam)
     img = cam.render(T, obstacles)
-    return det.process(img, "rgb8", 640, 480, 1920, inc)
+    return process_rgb(det, cam, img, inc)
 
 
 def check(cam, T, res, names=("left", "middle", "right"), median=0.015, worst=0.05):
@@ -120,8 +126,8 @@ def test_labels_survive_an_overtaking_manoeuvre(cam_default):
 def test_no_road_no_lines(cam_default):
     det = detector(cam_default)
     for value in (0, 255):
-        img = np.full((480, 640, 3), value, np.uint8)
-        res = det.process(img, "rgb8", 640, 480, 1920)
+        img = np.full((cam_default.camera.height, cam_default.camera.width, 3), value, np.uint8)
+        res = process_rgb(det, cam_default, img)
         assert not res.road.found
         assert not any(line.valid for line in res.road.markings().values())
 
@@ -130,14 +136,15 @@ def test_road_disappears_then_found_false(cam_default):
     det = detector(cam_default)
     T = cam_default.pose_on_track(2.0, -0.45)
     assert detect(cam_default, T, det).road.found
-    black = np.zeros((480, 640, 3), np.uint8)
-    assert not det.process(black, "rgb8", 640, 480, 1920, np.eye(3)).road.found
+    black = np.zeros((cam_default.camera.height, cam_default.camera.width, 3), np.uint8)
+    assert not process_rgb(det, cam_default, black, np.eye(3)).road.found
 
 
 def test_wrong_encoding_is_a_clear_error(cam_default):
     det = detector(cam_default)
     with pytest.raises(ImageFormatError, match="encoding '16UC1'"):
-        det.process(np.zeros(640 * 480 * 2, np.uint8), "16UC1", 640, 480, 1280)
+        c = cam_default.camera
+        det.process(np.zeros(c.width * c.height * 2, np.uint8), "16UC1", c.width, c.height, 2 * c.width)
 
 
 def test_same_frames_same_roads(cam_default):

@@ -34,7 +34,8 @@ namespace carolo_costmap {
  */
 class Costmap2DROS {
  public:
-  /** Reads parameters (throws carolo_params::ParameterError / FootprintError / pluginlib::PluginlibException) and starts updating. */
+  /** Reads parameters (throws carolo_params::ParameterError / FootprintError / pluginlib::PluginlibException) and
+   * starts updating. */
   Costmap2DROS(const std::string& name, tf2_ros::Buffer& tf);
   ~Costmap2DROS();
 

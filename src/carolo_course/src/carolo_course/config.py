@@ -1,91 +1,92 @@
-"""The per-robot configuration file (carolo_description/config/<robot>.yaml) as typed sections."""
+"""The per-robot configuration file (carolo_description/config/<robot>.yaml) as typed sections.
+
+The file is the one source of the robot's numbers: the sections below have no defaults, a missing
+or unknown field is an error naming file and field (ROBOT_CONFIG_SCHEMA, generated from them).
+"""
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, fields
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, get_type_hints
 
-import yaml
-
-T = TypeVar("T")
+from carolo_course.schema import Schema, read_yaml, validate
 
 
 @dataclass
 class Geometry:
-    base_radius: float = 0.2245
-    base_height: float = 0.10
-    base_z: float = 0.10125
-    base_mass: float = 2.0
-    wheel_radius: float = 0.0762
-    wheel_width: float = 0.03
-    wheel_separation: float = 0.38105
-    wheel_mass: float = 0.2
-    wheel_mu: float = 1.0
-    wheel_mu2: float = 0.8
-    caster_radius: float = 0.050625
-    caster_x: float = 0.18745
-    lidar_x: float = 0.175
-    lidar_z: float = 0.035
-    camera_x: float = 0.18
-    camera_height: float = 0.6
-    camera_pitch: float = 1.22173
-    imu_x: float = 0.0
-    imu_z: float = 0.0
+    base_radius: float
+    base_height: float
+    base_z: float
+    base_mass: float
+    wheel_radius: float
+    wheel_width: float
+    wheel_separation: float
+    wheel_mass: float
+    wheel_mu: float
+    wheel_mu2: float
+    caster_radius: float
+    caster_x: float
+    lidar_x: float
+    lidar_z: float
+    camera_x: float
+    camera_height: float
+    camera_pitch: float
+    imu_x: float
+    imu_z: float
 
 
 @dataclass
 class Drive:
-    rate: float = 100.0
-    max_linear_acceleration: float = 1.0
-    max_angular_acceleration: float = 3.0
-    max_linear_velocity: float = 1.2
-    max_angular_velocity: float = 3.0
-    cmd_timeout: float = 0.5
-    max_wheel_torque: float = 5.0
+    rate: float
+    max_linear_acceleration: float
+    max_angular_acceleration: float
+    max_linear_velocity: float
+    max_angular_velocity: float
+    cmd_timeout: float
+    max_wheel_torque: float
 
 
 @dataclass
 class Encoder:
-    rate: float = 50.0
-    ticks_per_revolution: int = 2048
-    separation_factor: float = 1.04
-    diameter_ratio: float = 1.0
+    rate: float
+    ticks_per_revolution: int
+    separation_factor: float
+    diameter_ratio: float
 
 
 @dataclass
 class Lidar:
-    rate: float = 10.0
-    samples: int = 683
-    angle_min: float = -2.0944
-    angle_max: float = 2.0944
-    range_min: float = 0.09
-    range_max: float = 4.0
-    resolution: float = 0.001
-    noise_sigma: float = 0.01
-    edge_min_jump: float = 0.05
-    edge_probability: float = 0.8
-    edge_max_points: int = 3
+    rate: float
+    samples: int
+    angle_min: float
+    angle_max: float
+    range_min: float
+    range_max: float
+    resolution: float
+    noise_sigma: float
+    edge_min_jump: float
+    edge_probability: float
+    edge_max_points: int
 
 
 @dataclass
 class Camera:
-    rate: float = 30.0
-    width: int = 640
-    height: int = 480
-    hfov: float = 2.40855
-    noise_sigma: float = 0.007
-    texture_resolution: float = 0.003
+    rate: float
+    width: int
+    height: int
+    hfov: float
+    noise_sigma: float
+    texture_resolution: float
 
 
 @dataclass
 class Imu:
-    rate: float = 100.0
-    angular_velocity_noise: float = 0.01
-    linear_acceleration_noise: float = 0.01
-    orientation_noise: float = 0.01
-    gyro_bias_sigma: float = 0.0005
-    gyro_bias_walk: float = 0.00002
+    rate: float
+    angular_velocity_noise: float
+    linear_acceleration_noise: float
+    orientation_noise: float
+    gyro_bias_sigma: float
+    gyro_bias_walk: float
 
 
 @dataclass
@@ -100,53 +101,47 @@ class RobotConfig:
 
 SECTIONS = {"geometry": Geometry, "drive": Drive, "encoder": Encoder, "lidar": Lidar, "camera": Camera,
             "imu": Imu}
-RATES_MAY_BE_ZERO = {"rate"}
+# every number is >= 0 but these positions and angles, and a scan needs two beams
+FIELD_SCHEMAS: dict[str, Schema] = {
+    "geometry.lidar_z": {"type": "number"}, "geometry.imu_x": {"type": "number"},
+    "geometry.imu_z": {"type": "number"}, "lidar.angle_min": {"type": "number"},
+    "lidar.samples": {"type": "integer", "minimum": 2},
+}
+JSON_TYPES = {float: "number", int: "integer"}
 
 
-def _section(cls: type[T], data: Any, src: str, name: str) -> T:
-    if data is None:
-        data = {}
-    if not isinstance(data, dict):
-        raise ValueError(f"{src}: field '{name}': expected a mapping, got {data!r}")
-    known = {f.name: f for f in fields(cls)}
-    values = {}
-    for key, val in data.items():
-        if key not in known:
-            raise ValueError(f"{src}: field '{name}.{key}': unknown (known: {', '.join(sorted(known))})")
-        default = known[key].default
-        if isinstance(val, bool) or not isinstance(val, (int, float)) or not math.isfinite(val):
-            raise ValueError(f"{src}: field '{name}.{key}': expected a number, got {val!r}")
-        if val < 0 and key not in ("angle_min", "imu_x", "imu_z", "lidar_z"):
-            raise ValueError(f"{src}: field '{name}.{key}': must not be negative, got {val}")
-        values[key] = int(val) if isinstance(default, int) else float(val)
-    return cls(**values)
+def _section_schema(name: str, cls: type) -> Schema:
+    hints = get_type_hints(cls)
+    props = {f.name: FIELD_SCHEMAS.get(f"{name}.{f.name}", {"type": JSON_TYPES[hints[f.name]], "minimum": 0})
+             for f in fields(cls)}
+    return {"type": "object", "additionalProperties": False, "required": list(props), "properties": props}
 
 
-def parse_robot_config(data: Any, src: str = "<robot config>") -> RobotConfig:
-    if data is None:
-        data = {}
-    if not isinstance(data, dict):
-        raise ValueError(f"{src}: expected a mapping at the top level")
-    unknown = set(data) - set(SECTIONS)
-    if unknown:
-        raise ValueError(f"{src}: field '{sorted(unknown)[0]}': unknown section (known: {', '.join(SECTIONS)})")
-    cfg = RobotConfig(**{k: _section(cls, data.get(k), src, k) for k, cls in SECTIONS.items()})
+ROBOT_CONFIG_SCHEMA: Schema = {
+    "type": "object", "additionalProperties": False, "required": list(SECTIONS),
+    "properties": {name: _section_schema(name, cls) for name, cls in SECTIONS.items()},
+}
+
+
+def _section(cls: type, data: dict[str, Any]) -> Any:
+    hints = get_type_hints(cls)
+    return cls(**{f.name: hints[f.name](data[f.name]) for f in fields(cls)})
+
+
+def parse_robot_config(data: Any, src: str) -> RobotConfig:
+    """The validated config; ValueError names src and the field."""
+    validate(data, ROBOT_CONFIG_SCHEMA, src)
+    cfg = RobotConfig(**{name: _section(cls, data[name]) for name, cls in SECTIONS.items()})
     if cfg.lidar.angle_max <= cfg.lidar.angle_min:
-        raise ValueError(f"{src}: field 'lidar.angle_max': must exceed lidar.angle_min")
-    if cfg.lidar.samples < 2:
-        raise ValueError(f"{src}: field 'lidar.samples': need at least 2 beams")
+        raise ValueError(f"{src}: field 'lidar.angle_max': must exceed lidar.angle_min ({cfg.lidar.angle_min})")
     return cfg
 
 
 def load_robot_config(path: str | Path) -> RobotConfig:
+    if not str(path):
+        raise ValueError("robot config: no file given (e.g. carolo_description/config/arlobot.yaml)")
     p = Path(path)
-    try:
-        data = yaml.safe_load(p.read_text())
-    except FileNotFoundError as e:
-        raise ValueError(f"{p}: robot config not found") from e
-    except yaml.YAMLError as e:
-        raise ValueError(f"{p}: malformed YAML: {e}") from e
-    return parse_robot_config(data, str(p))
+    return parse_robot_config(read_yaml(p), str(p))
 
 
 def merge(base: dict, over: dict) -> dict:
@@ -157,10 +152,9 @@ def merge(base: dict, over: dict) -> dict:
     return out
 
 
-def resolve_robot_config(path: str, overrides: dict[str, Any]) -> RobotConfig:
+def resolve_robot_config(path: str | Path, overrides: dict[str, Any]) -> RobotConfig:
     """The robot config file (validated with file and field names) with `overrides` applied."""
-    base: dict = {}
-    if path:
-        load_robot_config(path)
-        base = yaml.safe_load(Path(path).read_text()) or {}
-    return parse_robot_config(merge(base, overrides), path or "<defaults>")
+    cfg = load_robot_config(path)
+    if not overrides:
+        return cfg
+    return parse_robot_config(merge(read_yaml(Path(path)), overrides), f"{path} with the overrides")

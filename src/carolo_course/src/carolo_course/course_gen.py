@@ -35,6 +35,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from carolo_course.geometry import wrap_angle
 from carolo_course.track import Track, parse_track
 
 LANE_MODES = ("right", "left", "mixed")
@@ -251,7 +253,7 @@ def course_problems(track: Track, p: CourseParams) -> list[str]:
     if max((seg.length for seg in track.segments if seg.curvature == 0), default=0.0) < p.start_straight[0]:
         problems.append(f"no straight of at least {p.start_straight[0]} m")
     x, y, yaw = track.segments[-1].end
-    if math.hypot(x, y) > 1e-6 or abs(math.remainder(yaw, 2 * math.pi)) > 1e-9:
+    if math.hypot(x, y) > 1e-6 or abs(wrap_angle(yaw)) > 1e-9:
         problems.append(f"does not close: end ({x:.3g}, {y:.3g}, {yaw:.3g})")
     if not problems:
         need = 2 * p.lane_width + p.clearance_margin

@@ -32,13 +32,19 @@ def matrix_to_quat(R: np.ndarray) -> Quaternion:
 
 
 def yaw_to_quat(yaw: float) -> Quaternion:
-    """The quaternion (x, y, z, w) of a rotation by yaw about z."""
-    return matrix_to_quat(Rotation.from_euler("z", yaw).as_matrix())
+    """The quaternion (x, y, z, w) of a rotation by yaw about z: (0, 0, sin(yaw/2), cos(yaw/2))."""
+    q = Rotation.from_euler("z", yaw).as_quat()
+    return float(q[0]), float(q[1]), float(q[2]), float(q[3])
 
 
 def quat_to_yaw(q: Sequence[float] | np.ndarray) -> float:
     """The yaw of the quaternion (x, y, z, w): the first of its z-y'-x'' (tf's) Euler angles."""
     return float(Rotation.from_quat(q).as_euler("ZYX")[0])
+
+
+def matrix_to_yaw(R: np.ndarray) -> float:
+    """The yaw of a rotation matrix (3×3 or 4×4): the first of its z-y'-x'' Euler angles."""
+    return float(Rotation.from_matrix(np.asarray(R)[:3, :3]).as_euler("ZYX")[0])
 
 
 def rpy_to_matrix(roll: float, pitch: float, yaw: float) -> np.ndarray:

@@ -14,8 +14,6 @@ from typing import Any
 import numpy as np
 from scipy.spatial import cKDTree
 
-from carolo_course.geometry import planar_pose
-
 DISTANCE_BINS = (0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0)
 
 

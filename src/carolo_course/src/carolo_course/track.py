@@ -13,7 +13,9 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
 from carolo_course.faults import FAULT_SCHEMA, Fault
+from carolo_course.geometry import wrap_angle
 from carolo_course.schema import Schema, SchemaError, read_yaml, validate, with_defaults
 
 PKG_DIR = Path(__file__).resolve().parents[2]
@@ -303,7 +305,7 @@ def _segment(item: dict[str, Any], where: str, src: str, lane_width: float) -> t
 def _check_closure(src: str, end: tuple[float, float, float]) -> None:
     x, y, yaw = end
     gap = math.hypot(x, y)
-    dyaw = abs(math.remainder(yaw, 2 * math.pi))
+    dyaw = abs(wrap_angle(yaw))
     if gap > CLOSURE_POS_TOL or dyaw > CLOSURE_YAW_TOL:
         raise _err(src, "closed", f"the course does not close: end pose misses the start by {gap:.3f} m "
                    f"and {math.degrees(dyaw):.2f}° (end at x={x:.3f}, y={y:.3f}, "

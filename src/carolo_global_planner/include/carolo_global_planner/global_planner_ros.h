@@ -18,6 +18,7 @@ namespace carolo_global_planner {
 class GlobalPlanner : public carolo_nav_core::BaseGlobalPlanner {
  public:
   GlobalPlanner() = default;
+  // Throws carolo_params::ParameterError for a bad parameter below ~<name>/.
   void initialize(std::string name, carolo_costmap::Costmap2DROS* costmap_ros) override;
   bool makePlan(const geometry_msgs::PoseStamped& start, const geometry_msgs::PoseStamped& goal,
                 std::vector<geometry_msgs::PoseStamped>& plan) override;
@@ -33,8 +34,8 @@ class GlobalPlanner : public carolo_nav_core::BaseGlobalPlanner {
   bool publish_potential_ = false;
 };
 
-// Reads the parameters below nh with their global_planner defaults; throws std::invalid_argument
-// naming the parameter when one is out of range.
+// Reads the parameters below nh with their global_planner defaults (read_planner_params.h); throws
+// carolo_params::ParameterError naming the parameter, its value and the allowed range.
 PlannerParams readPlannerParams(const ros::NodeHandle& nh);
 
 }  // namespace carolo_global_planner

@@ -27,6 +27,8 @@ enum class OrientationMode {
   kRightward = 6,
 };
 
+// The member initialisers are the documented defaults an unset parameter takes (README.md); the
+// deployed values are in carolo_bringup/config/navigation.yaml (GlobalPlanner).
 struct PlannerParams {
   bool use_dijkstra = false;
   bool use_quadratic = true;
@@ -40,8 +42,9 @@ struct PlannerParams {
   int orientation_window_size = 1;
   bool outline_map = false;  // true blocks the outermost cells (only sensible on a static map)
 
-  // Empty when valid, else the first problem found (parameter name and value).
-  std::string validate() const;
+  // Throws carolo_params::ParameterError for the first value outside its range; the message names
+  // prefix/<parameter>, the value and the allowed range (prefix "" for parameters built in code).
+  void check(const std::string& prefix = "") const;
 };
 
 struct Pose2D {

@@ -1,18 +1,19 @@
 """Reads robot_localization-style parameters into the filter's configuration (ROS-free, testable).
 
-`get(name, default)` is any lookup (the node passes rospy's private parameters). Every value is range
-checked; a bad value raises `ParameterError` naming the parameter and what was wrong.
+`get(name, default)` is any lookup (the node passes rospy's private parameters). Every value is
+checked through the workspace policy (carolo_params): a bad value raises `carolo_params.ParameterError`
+naming the parameter and what was wrong, and the node stops at start-up.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
+import carolo_params
 from carolo_localization.ekf import (
     CONTROL_TO_STATE,
     RL_TO_STATE,
@@ -22,16 +23,13 @@ from carolo_localization.ekf import (
     default_process_noise,
 )
 from carolo_localization.sensors import SensorConfig
+from carolo_params import ParameterError
 
-ParamGetter = Callable[[str, Any], Any]
+ParamGetter = carolo_params.Getter
 
 # Planar state variables in robot_localization's 15-index order (x y yaw vx vy vyaw ax ay).
 _PLANAR_RL = sorted(RL_TO_STATE, key=lambda rl: RL_TO_STATE[rl])
 _UNFUSABLE_2D = {2: "z", 3: "roll", 4: "pitch", 8: "vz", 9: "vroll", 10: "vpitch", 14: "az"}
-
-
-class ParameterError(ValueError):
-    pass
 
 
 @dataclass
@@ -44,38 +42,11 @@ class NodeConfig:
     publish_tf: bool = True
     stamped_control: bool = False
     sensor_warning_timeout: float = 1.0
+    stats_file: str = ""  # JSON statistics written at shutdown; empty: none
     odometry: list[SensorConfig] = field(default_factory=list)
     imu: list[SensorConfig] = field(default_factory=list)
     filter: FilterParams | None = None
     warnings: list[str] = field(default_factory=list)
-
-
-def _number(
-    get: ParamGetter,
-    name: str,
-    default: float,
-    low: float = -math.inf,
-    high: float = math.inf,
-    strict_low: bool = False,
-) -> float:
-    value = get(name, default)
-    try:
-        value = float(value)
-    except (TypeError, ValueError):
-        raise ParameterError(f"parameter '{name}' must be a number, got {value!r}") from None
-    if not math.isfinite(value) and not (value == math.inf and high == math.inf):
-        raise ParameterError(f"parameter '{name}' must be finite, got {value}")
-    if value < low or value > high or (strict_low and value <= low):
-        bound = f"> {low}" if strict_low else f"in [{low}, {high}]"
-        raise ParameterError(f"parameter '{name}' = {value} out of range (must be {bound})")
-    return value
-
-
-def _bool(get: ParamGetter, name: str, default: bool) -> bool:
-    value = get(name, default)
-    if not isinstance(value, bool):
-        raise ParameterError(f"parameter '{name}' must be true or false, got {value!r}")
-    return value
 
 
 def _bool_vector(get: ParamGetter, name: str, length: int, default: list[bool]) -> list[bool]:
@@ -92,16 +63,7 @@ def _bool_vector(get: ParamGetter, name: str, length: int, default: list[bool]) 
 def _float_vector(
     get: ParamGetter, name: str, length: int, default: list[float], low: float = 0.0
 ) -> np.ndarray:
-    value = get(name, default)
-    try:
-        arr = np.asarray(value, dtype=float).reshape(-1)
-    except (TypeError, ValueError):
-        raise ParameterError(
-            f"parameter '{name}' must be a list of {length} numbers, got {value!r}"
-        ) from None
-    if arr.size != length or not np.all(np.isfinite(arr)) or np.any(arr < low):
-        raise ParameterError(f"parameter '{name}' must be {length} finite numbers >= {low}, got {value!r}")
-    return arr
+    return np.array(carolo_params.number_list(get, name, default, length, low), dtype=float)
 
 
 def planar_matrix(name: str, value: Any) -> np.ndarray:
@@ -127,6 +89,15 @@ def _control_vector(arr: np.ndarray) -> np.ndarray:
     return out
 
 
+def _threshold(get: ParamGetter, name: str) -> float:
+    """A Mahalanobis rejection threshold: > 0, unset = infinite (robot_localization's default)."""
+    return carolo_params.number(get, name, math.inf, 0.0, strict_low=True)
+
+
+def _seconds(get: ParamGetter, name: str, default: float) -> float:
+    return carolo_params.number(get, name, default, 0.0, 3600.0, strict_low=True)
+
+
 def _sensor(
     get: ParamGetter, name: str, topic: str, default_mask: list[bool], warnings: list[str], imu: bool
 ) -> SensorConfig:
@@ -136,37 +107,33 @@ def _sensor(
             warnings.append(f"{name}_config fuses {var}, which two_d_mode ignores")
     cfg = SensorConfig(
         name=name,
-        topic=str(topic),
+        topic=carolo_params.string(get, name, topic),
         mask=mask,
-        differential=_bool(get, f"{name}_differential", False),
-        relative=_bool(get, f"{name}_relative", False),
-        pose_rejection_threshold=_number(
-            get, f"{name}_pose_rejection_threshold", math.inf, 0.0, strict_low=True
-        ),
-        twist_rejection_threshold=_number(
-            get, f"{name}_twist_rejection_threshold", math.inf, 0.0, strict_low=True
-        ),
-        queue_size=int(_number(get, f"{name}_queue_size", 10, 1, 10000)),
+        differential=carolo_params.boolean(get, f"{name}_differential", False),
+        relative=carolo_params.boolean(get, f"{name}_relative", False),
+        pose_rejection_threshold=_threshold(get, f"{name}_pose_rejection_threshold"),
+        twist_rejection_threshold=_threshold(get, f"{name}_twist_rejection_threshold"),
+        queue_size=carolo_params.integer(get, f"{name}_queue_size", 10, 1, 10000),
     )
     if cfg.differential and cfg.relative:
         warnings.append(f"{name}: both differential and relative set; differential wins (robot_localization)")
     if imu:
-        cfg.linear_acceleration_rejection_threshold = _number(
-            get, f"{name}_linear_acceleration_rejection_threshold", math.inf, 0.0, strict_low=True
-        )
-        cfg.remove_gravitational_acceleration = _bool(get, f"{name}_remove_gravitational_acceleration", False)
+        cfg.linear_acceleration_rejection_threshold = _threshold(
+            get, f"{name}_linear_acceleration_rejection_threshold")
+        cfg.remove_gravitational_acceleration = carolo_params.boolean(
+            get, f"{name}_remove_gravitational_acceleration", False)
     return cfg
 
 
 def load_config(get: ParamGetter) -> NodeConfig:
     cfg = NodeConfig()
-    cfg.frequency = _number(get, "frequency", 50.0, 0.0, 1000.0, strict_low=True)
-    if not _bool(get, "two_d_mode", True):
+    cfg.frequency = carolo_params.number(get, "frequency", 50.0, 0.0, 1000.0, strict_low=True)
+    if not carolo_params.boolean(get, "two_d_mode", True):
         raise ParameterError("parameter 'two_d_mode' = false is not supported: this EKF is planar")
-    cfg.odom_frame = str(get("odom_frame", "odom"))
-    cfg.base_link_frame = str(get("base_link_frame", "base_footprint"))
-    cfg.map_frame = str(get("map_frame", "map"))
-    cfg.world_frame = str(get("world_frame", cfg.odom_frame))
+    cfg.odom_frame = carolo_params.string(get, "odom_frame", "odom")
+    cfg.base_link_frame = carolo_params.string(get, "base_link_frame", "base_footprint")
+    cfg.map_frame = carolo_params.string(get, "map_frame", "map")
+    cfg.world_frame = carolo_params.string(get, "world_frame", cfg.odom_frame)
     if cfg.world_frame != cfg.odom_frame:
         raise ParameterError(
             f"parameter 'world_frame' = '{cfg.world_frame}': only world_frame == odom_frame "
@@ -176,11 +143,10 @@ def load_config(get: ParamGetter) -> NodeConfig:
         raise ParameterError(
             f"parameter 'base_link_frame' = '{cfg.base_link_frame}' must differ from the odom and map frames"
         )
-    cfg.publish_tf = _bool(get, "publish_tf", True)
-    sensor_timeout = _number(get, "sensor_timeout", 1.0 / cfg.frequency, 0.0, 3600.0, strict_low=True)
-    cfg.sensor_warning_timeout = _number(
-        get, "sensor_warning_timeout", max(1.0, sensor_timeout), 0.0, 3600.0, strict_low=True
-    )
+    cfg.publish_tf = carolo_params.boolean(get, "publish_tf", True)
+    cfg.stats_file = carolo_params.string(get, "stats_file", "")
+    sensor_timeout = _seconds(get, "sensor_timeout", 1.0 / cfg.frequency)
+    cfg.sensor_warning_timeout = _seconds(get, "sensor_warning_timeout", max(1.0, sensor_timeout))
 
     odom_default = [False] * 15
     imu_default = [False] * 15
@@ -204,15 +170,15 @@ def load_config(get: ParamGetter) -> NodeConfig:
     )
 
     control = ControlParams()
-    use_control = _bool(get, "use_control", False)
-    cfg.stamped_control = _bool(get, "stamped_control", False)
+    use_control = carolo_params.boolean(get, "use_control", False)
+    cfg.stamped_control = carolo_params.boolean(get, "stamped_control", False)
     if use_control:
         mask = _bool_vector(get, "control_config", 6, [False] * 6)
         for ci, var in ((2, "vz"), (3, "vroll"), (4, "vpitch")):
             if mask[ci]:
                 cfg.warnings.append(f"control_config controls {var}, which two_d_mode ignores")
         control.enabled = _control_vector(np.array(mask, dtype=float)).astype(bool)
-        control.timeout = _number(get, "control_timeout", sensor_timeout, 0.0, 3600.0, strict_low=True)
+        control.timeout = _seconds(get, "control_timeout", sensor_timeout)
         acc = _float_vector(get, "acceleration_limits", 6, [1.3, 0.0, 0.0, 0.0, 0.0, 3.4])
         control.acceleration_limits = _control_vector(acc)
         control.deceleration_limits = _control_vector(_float_vector(get, "deceleration_limits", 6, list(acc)))
@@ -222,8 +188,8 @@ def load_config(get: ParamGetter) -> NodeConfig:
         if not control.enabled.any():
             cfg.warnings.append("use_control is true but control_config enables no planar velocity")
 
-    smooth = _bool(get, "smooth_lagged_data", False)
-    history = _number(get, "history_length", 0.0, 0.0, 60.0)
+    smooth = carolo_params.boolean(get, "smooth_lagged_data", False)
+    history = carolo_params.number(get, "history_length", 0.0, 0.0, 60.0)
     if smooth and history <= 0.0:
         raise ParameterError("parameter 'history_length' must be > 0 when smooth_lagged_data is true")
     cfg.filter = FilterParams(

@@ -13,6 +13,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+from carolo_course.geometry import matrix_to_yaw, quat_to_matrix, wrap_angle
 
 from carolo_localization.ekf import (
     RL_TO_STATE,
@@ -24,7 +25,6 @@ from carolo_localization.ekf import (
     Measurement,
     X,
     Y,
-    wrap_angle,
 )
 
 GRAVITY = 9.80665
@@ -60,24 +60,6 @@ class SensorConfig:
 
     def fused(self, *rl_indices: int) -> list[int]:
         return [i for i in rl_indices if self.mask[i]]
-
-
-def quaternion_to_matrix(q: Sequence[float]) -> np.ndarray:
-    """Rotation matrix of the quaternion (x, y, z, w); normalises it."""
-    x, y, z, w = q
-    n = x * x + y * y + z * z + w * w
-    s = 2.0 / n
-    return np.array(
-        [
-            [1.0 - s * (y * y + z * z), s * (x * y - z * w), s * (x * z + y * w)],
-            [s * (x * y + z * w), 1.0 - s * (x * x + z * z), s * (y * z - x * w)],
-            [s * (x * z - y * w), s * (y * z + x * w), 1.0 - s * (x * x + y * y)],
-        ]
-    )
-
-
-def yaw_of(rotation: np.ndarray) -> float:
-    return math.atan2(rotation[1, 0], rotation[0, 0])
 
 
 def _valid_quaternion(q: Sequence[float]) -> bool:
@@ -196,7 +178,7 @@ class OdometryConverter:
         out: Conversion,
     ) -> None:
         name = self.config.name
-        yaw = yaw_of(quaternion_to_matrix(orientation)) if _valid_quaternion(orientation) else math.nan
+        yaw = matrix_to_yaw(quat_to_matrix(orientation)) if _valid_quaternion(orientation) else math.nan
         pose = (float(position[0]), float(position[1]), yaw)
         cov = np.asarray(pose_covariance, dtype=float).reshape(6, 6)
         if self.config.relative:
@@ -346,7 +328,7 @@ class ImuConverter:
         mask = self.config.mask
         # orientation_covariance[0] == -1 is the sensor_msgs/Imu convention for "no orientation".
         has_orientation = orientation_covariance[0] != -1.0
-        world_imu = quaternion_to_matrix(orientation) if _valid_quaternion(orientation) else None
+        world_imu = quat_to_matrix(orientation) if _valid_quaternion(orientation) else None
         if mask[5] and has_orientation:
             self._orientation(stamp, world_imu, mount, orientation_covariance, out)
         if mask[11] and angular_velocity_covariance[0] != -1.0:
@@ -387,7 +369,7 @@ class ImuConverter:
         out: Conversion,
     ) -> None:
         name = self.config.name
-        yaw = yaw_of(world_imu @ mount.T) if world_imu is not None else math.nan
+        yaw = matrix_to_yaw(world_imu @ mount.T) if world_imu is not None else math.nan
         var = _rotate_cov3(mount, covariance)[2, 2]
         if self.config.relative and math.isfinite(yaw):
             if self._first_yaw is None:

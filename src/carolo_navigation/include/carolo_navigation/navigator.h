@@ -17,7 +17,7 @@ namespace carolo_navigation {
 struct NavigatorConfig {
   double planner_frequency = 1.0;  // Hz; 0: plan once per goal (retried while failing)
   double controller_frequency = 5.0;
-  double planner_patience = 5.0;     // s without a valid plan before recovery
+  double planner_patience = 5.0;      // s without a valid plan before recovery
   double controller_patience = 15.0;  // s without a valid command before recovery
   bool recovery_behavior_enabled = true;
   std::size_t recovery_behavior_count = 0;  // how many recovery behaviours are configured, run in order
@@ -52,13 +52,13 @@ enum class CommandKind {
 
 // Things worth a log line; the node words them.
 enum class NavigatorEvent {
-  kSensorOutageStarted,        // a costmap is not current: braking, the goal stays active
-  kSensorOutageEnded,          // all costmaps current again: resuming
-  kPlanRejected,               // the local planner rejected the global plan
-  kPlannerPatienceExceeded,    // seconds = time without a valid plan
-  kBrakingWithoutValidPlan,    // controlling, but the planner failed: no driving on an outdated plan
-  kNonFiniteCommand,           // the local planner returned NaN/inf
-  kControllerPatienceExceeded, // seconds = time without a valid command
+  kSensorOutageStarted,         // a costmap is not current: braking, the goal stays active
+  kSensorOutageEnded,           // all costmaps current again: resuming
+  kPlanRejected,                // the local planner rejected the global plan
+  kPlannerPatienceExceeded,     // seconds = time without a valid plan
+  kBrakingWithoutValidPlan,     // controlling, but the planner failed: no driving on an outdated plan
+  kNonFiniteCommand,            // the local planner returned NaN/inf
+  kControllerPatienceExceeded,  // seconds = time without a valid command
   kRecoveriesExhausted,
 };
 
@@ -73,7 +73,7 @@ struct CycleOutput {
   // Run this recovery behaviour (index into the configured list) now, then call recoveryDone().
   std::optional<std::size_t> recovery;
   std::optional<GoalResult> result;  // report to the action client
-  bool done = false;  // the goal is over and the robot stands still: no more cycles for it
+  bool done = false;                 // the goal is over and the robot stands still: no more cycles for it
   std::vector<NavigatorNote> notes;
 };
 

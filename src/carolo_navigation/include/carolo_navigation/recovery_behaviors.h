@@ -10,7 +10,8 @@
 
 namespace carolo_navigation {
 
-// Resets the layers of the global and/or local costmap (param ~<name>/affected_maps: global, local, both).
+// Resets the layers of the global and/or local costmap (param ~<name>/affected_maps: global, local, both;
+// default both). initialize() throws carolo_params::ParameterError for another value.
 class ClearCostmapRecovery : public carolo_nav_core::RecoveryBehavior {
  public:
   void initialize(std::string name, tf2_ros::Buffer* tf, carolo_costmap::Costmap2DROS* global_costmap,
@@ -25,7 +26,8 @@ class ClearCostmapRecovery : public carolo_nav_core::RecoveryBehavior {
 };
 
 // Calls a std_srvs/Trigger service, e.g. the dynamic cost layer's reset
-// (param ~<name>/service, default global_costmap/dynamic_layer/reset below the node; ~<name>/service_timeout).
+// (param ~<name>/service, default global_costmap/dynamic_layer/reset below the node; ~<name>/service_timeout,
+// default 1.0 s, in [0, 60]). initialize() throws carolo_params::ParameterError for a bad value.
 class ResetLayerRecovery : public carolo_nav_core::RecoveryBehavior {
  public:
   void initialize(std::string name, tf2_ros::Buffer* tf, carolo_costmap::Costmap2DROS* global_costmap,
@@ -40,5 +42,8 @@ class ResetLayerRecovery : public carolo_nav_core::RecoveryBehavior {
 
 // Creates a built-in behaviour by its type name; nullptr for an unknown type.
 std::unique_ptr<carolo_nav_core::RecoveryBehavior> makeRecovery(const std::string& type);
+
+// The type names makeRecovery knows, comma-separated (for error messages).
+std::string knownRecoveryTypes();
 
 }  // namespace carolo_navigation

@@ -15,10 +15,10 @@ import time
 
 import numpy as np
 import rospy
-from carolo_sim.camera import PinholeCamera
-from carolo_sim.camera_scene import renderer_from_scene
 from carolo_course.faults import FaultSchedule
 from carolo_course.geometry import transform
+from carolo_sim.camera import PinholeCamera
+from carolo_sim.camera_scene import renderer_from_scene
 from carolo_sim.ros_time import drop_own_clock_subscription, set_own_time
 from geometry_msgs.msg import Pose, PoseArray
 from sensor_msgs.msg import CameraInfo, Image

@@ -7,7 +7,6 @@ The texture is stored once per distinct course as a PNG named by its content has
 from __future__ import annotations
 
 import hashlib
-import math
 import os
 import tempfile
 from pathlib import Path
@@ -15,10 +14,11 @@ from typing import Any
 
 import cv2
 import numpy as np
-from carolo_sim.camera import CameraRenderer, PinholeCamera, RoadTexture
 from carolo_course.config import RobotConfig
 from carolo_course.faults import Fault
+from carolo_course.schema import Schema, validate
 from carolo_course.track import Obstacle, Scenario
+from carolo_sim.camera import CameraRenderer, PinholeCamera, RoadTexture
 
 FOREVER = 1e12  # s: the end of an open-ended fault window (XML-RPC has no infinity)
 
@@ -64,46 +64,45 @@ def camera_scene(scenario: Scenario, cfg: RobotConfig, seed: int, cache_dir: Pat
     }
 
 
-def _number(scene: dict[str, Any], key: str, where: str) -> float:
-    if key not in scene:
-        raise ValueError(f"{where}/{key}: missing")
-    v = scene[key]
-    if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
-        raise ValueError(f"{where}/{key}: expected a finite number, got {v!r}")
-    return float(v)
+def _rows(width: int, what: str) -> Schema:
+    row = {"type": "array", "items": {"type": "number"}, "minItems": width, "maxItems": width, "description": what}
+    return {"type": "array", "items": row}
 
 
-def _rows(scene: dict[str, Any], key: str, width: int, where: str) -> list[list[float]]:
-    rows = scene.get(key, [])
-    if not isinstance(rows, list):
-        raise ValueError(f"{where}/{key}: expected a list, got {rows!r}")
-    for i, row in enumerate(rows):
-        if not (isinstance(row, list) and len(row) == width
-                and all(isinstance(v, int | float) and not isinstance(v, bool) for v in row)):
-            raise ValueError(f"{where}/{key}[{i}]: expected a list of {width} numbers, got {row!r}")
-    return [[float(v) for v in row] for row in rows]
+POSITIVE: Schema = {"type": "number", "exclusiveMinimum": 0}
+NON_NEGATIVE: Schema = {"type": "number", "minimum": 0}
+CAMERA_SCENE_SCHEMA: Schema = {
+    "type": "object", "additionalProperties": False,
+    "required": ["texture", "texture_origin", "texture_resolution", "width", "height", "hfov", "noise_sigma", "seed",
+                 "body_radius", "body_height", "max_view_distance", "obstacles", "dark_windows"],
+    "properties": {
+        "texture": {"type": "string", "description": "PNG of the road texture"},
+        "texture_origin": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2,
+                           "description": "[x, y] of the texture's corner in the world, m"},
+        "texture_resolution": POSITIVE, "width": {"type": "integer", "minimum": 1},
+        "height": {"type": "integer", "minimum": 1}, "hfov": POSITIVE, "noise_sigma": NON_NEGATIVE,
+        "seed": {"type": "integer"}, "body_radius": NON_NEGATIVE, "body_height": NON_NEGATIVE,
+        "max_view_distance": POSITIVE,
+        "obstacles": _rows(6, "[x, y, yaw, length, width, height]"),
+        "dark_windows": _rows(2, "[start, end] in s of sim time"),
+    },
+}
 
 
-def renderer_from_scene(scene: dict[str, Any], where: str = "camera_scene"
+def renderer_from_scene(scene: Any, where: str = "camera_scene"
                         ) -> tuple[CameraRenderer, list[Obstacle], list[Fault]]:
-    """The Python renderer for a scene parameter; ValueError names the bad field."""
-    if not isinstance(scene, dict):
-        raise ValueError(f"{where}: expected a dictionary, got {type(scene).__name__}")
-    path = scene.get("texture")
-    image = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE) if isinstance(path, str) else None
+    """The Python renderer for a scene parameter; ValueError names the parameter and the bad field."""
+    validate(scene, CAMERA_SCENE_SCHEMA, where)
+    image = cv2.imread(scene["texture"], cv2.IMREAD_GRAYSCALE)
     if image is None:
-        raise ValueError(f"{where}/texture: cannot read an image from {path!r}")
-    origin = scene.get("texture_origin")
-    if not (isinstance(origin, list) and len(origin) == 2):
-        raise ValueError(f"{where}/texture_origin: expected [x, y], got {origin!r}")
-    texture = RoadTexture.from_image(image, (float(origin[0]), float(origin[1])),
-                                     _number(scene, "texture_resolution", where))
-    cam = PinholeCamera(int(_number(scene, "width", where)), int(_number(scene, "height", where)),
-                        _number(scene, "hfov", where))
-    renderer = CameraRenderer(cam, texture, _number(scene, "noise_sigma", where), int(_number(scene, "seed", where)),
-                              _number(scene, "body_radius", where), _number(scene, "body_height", where),
-                              max_view_distance=_number(scene, "max_view_distance", where))
+        raise ValueError(f"{where}: field 'texture': cannot read an image from {scene['texture']!r}")
+    x0, y0 = (float(v) for v in scene["texture_origin"])
+    texture = RoadTexture.from_image(image, (x0, y0), float(scene["texture_resolution"]))
+    cam = PinholeCamera(int(scene["width"]), int(scene["height"]), float(scene["hfov"]))
+    renderer = CameraRenderer(cam, texture, float(scene["noise_sigma"]), int(scene["seed"]),
+                              float(scene["body_radius"]), float(scene["body_height"]),
+                              max_view_distance=float(scene["max_view_distance"]))
     obstacles = [Obstacle(0.0, "", length, width, height, 0.0, x, y, yaw)
-                 for x, y, yaw, length, width, height in _rows(scene, "obstacles", 6, where)]
-    faults = [Fault("camera", a, b - a) for a, b in _rows(scene, "dark_windows", 2, where)]
+                 for x, y, yaw, length, width, height in scene["obstacles"]]
+    faults = [Fault("camera", a, b - a) for a, b in scene["dark_windows"]]
     return renderer, obstacles, faults

@@ -8,14 +8,15 @@ import time
 from pathlib import Path
 
 import numpy as np
+import pybullet as pb
 import rospy
-from carolo_sim.camera_scene import camera_scene
 from carolo_course.config import RobotConfig, resolve_robot_config
 from carolo_course.faults import SENSORS, FaultSchedule
 from carolo_course.geometry import yaw_to_quat
+from carolo_course.track import Scenario, load_scenario
+from carolo_sim.camera_scene import camera_scene
 from carolo_sim.ros_time import drop_own_clock_subscription, set_own_time
 from carolo_sim.scheduler import RateSchedule
-from carolo_course.track import Scenario, load_scenario
 from carolo_sim.world import SimWorld
 from geometry_msgs.msg import Point, Pose, PoseArray, TransformStamped, Twist
 from nav_msgs.msg import Odometry
@@ -59,6 +60,8 @@ class SimulatorNode:
             raise ValueError(f"~real_time_factor must be >= 0 (0 = as fast as possible), got {self.rtf}")
         if not 0.0005 <= dt <= 0.02:
             raise ValueError(f"~physics_dt must be within [0.0005, 0.02] s, got {dt}")
+        if not config_path:
+            raise ValueError("~robot_config is empty: the robot config file (carolo_description/config/arlobot.yaml)")
         self.scenario: Scenario = load_scenario(scenario_ref)
         self.cfg: RobotConfig = resolve_robot_config(config_path, overrides)
         urdf = rospy.get_param("robot_description", "")
@@ -282,7 +285,8 @@ class SimulatorNode:
         msg.header.frame_id = self.odom_frame
         msg.child_frame_id = self.base_frame
         msg.pose.pose.position.x, msg.pose.pose.position.y = e.x, e.y
-        q = yaw_to_quat(e.yaw)
+        # per message: Bullet's conversion (0.2 µs) instead of yaw_to_quat's Rotation (13 µs), same quaternion
+        q = pb.getQuaternionFromEuler((0.0, 0.0, e.yaw))
         o = msg.pose.pose.orientation
         o.x, o.y, o.z, o.w = q
         msg.pose.covariance = self._cov["odom_pose"]

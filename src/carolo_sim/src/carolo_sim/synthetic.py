@@ -6,12 +6,10 @@ import math
 from pathlib import Path
 
 import numpy as np
-from carolo_sim.camera import CameraRenderer, PinholeCamera, RoadTexture
 from carolo_course.config import RobotConfig, load_robot_config
-from carolo_course.geometry import rpy_to_matrix
+from carolo_course.geometry import planar_pose, rpy_to_matrix
 from carolo_course.track import Obstacle, Scenario, load_scenario
-
-from carolo_course.geometry import planar_pose
+from carolo_sim.camera import CameraRenderer, PinholeCamera, RoadTexture
 
 ROBOT_CONFIG = Path(__file__).resolve().parents[3] / "carolo_description" / "config" / "arlobot.yaml"
 

@@ -12,9 +12,9 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 from carolo_course.config import RobotConfig
-from carolo_course.geometry import quat_to_yaw, transform
-from carolo_sim.lidar import LidarModel
+from carolo_course.geometry import transform, wrap_angle
 from carolo_course.track import Obstacle, Scenario
+from carolo_sim.lidar import LidarModel
 from pybullet_utils.bullet_client import BulletClient
 
 Vec3 = tuple[float, float, float]
@@ -235,7 +235,7 @@ class SimWorld:
 
     def pose2d(self) -> tuple[float, float, float]:
         (x, y, _), q = self.footprint_pq()
-        return x, y, quat_to_yaw(q)
+        return x, y, pb.getEulerFromQuaternion(q)[2]  # Bullet's yaw (= quat_to_yaw): 1/70 of its time
 
     def body_twist(self) -> tuple[Vec3, Vec3]:
         """Linear velocity of the base_footprint origin and angular velocity, in the base frame."""
@@ -317,7 +317,7 @@ class SimWorld:
         dyaw = (dr - dl) / (g.wheel_separation / c.separation_factor)
         e.x += ds * math.cos(e.yaw + dyaw / 2)
         e.y += ds * math.sin(e.yaw + dyaw / 2)
-        e.yaw = math.remainder(e.yaw + dyaw, 2 * math.pi)
+        e.yaw = wrap_angle(e.yaw + dyaw)
         dt = self.t - e.t
         if dt > 0:
             e.v, e.w = ds / dt, dyaw / dt

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <carolo_params/params.h>
+#include <Eigen/Core>
 
 #include "carolo_teb_planner/teb_config.h"
 

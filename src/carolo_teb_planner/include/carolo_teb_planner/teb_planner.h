@@ -1,42 +1,19 @@
-// The timed elastic band planner core: band maintenance, optimisation (ceres), feasibility check,
-// fallbacks and the velocity command. Knows nothing of ROS; obstacles come from a CostGridView.
+// The timed elastic band planner core, tying the band (band.h), its optimisation (band_optimizer.h,
+// cost_terms.h) and the feasibility check (feasibility.h) together: warm start or re-initialisation,
+// the fallbacks, the velocity command and the oscillation guard. Knows nothing of ROS; obstacles come
+// from a CostGridView.
 #pragma once
 
-#include <array>
 #include <deque>
 #include <string>
 #include <vector>
 
 #include "carolo_nav_core/cost_grid.h"
+#include "carolo_teb_planner/band.h"
+#include "carolo_teb_planner/feasibility.h"
 #include "carolo_teb_planner/teb_config.h"
 
 namespace carolo_teb_planner {
-
-struct Pose2D {
-  double x = 0, y = 0, theta = 0;
-};
-struct Velocity {
-  double v = 0, omega = 0;
-};
-
-// Poses (x, y, theta) and the time intervals between them.
-struct TimedElasticBand {
-  std::vector<std::array<double, 3>> poses;
-  std::vector<double> dts;  // dts[i] between poses[i] and poses[i + 1]
-  size_t size() const { return poses.size(); }
-  bool empty() const { return poses.empty(); }
-  double duration() const;
-  double length() const;
-};
-
-// Velocities and accelerations along a band (segment i: poses i -> i + 1), signed like the command.
-struct BandProfile {
-  std::vector<double> v, omega, acc, acc_omega, radius;
-};
-BandProfile profileOf(const TimedElasticBand& band, const Velocity& start_vel, bool stop_at_goal);
-
-enum class BandIssue { kNone, kCollision, kLimits, kLoop, kTooShort };
-const char* toString(BandIssue issue);
 
 struct PlanRequest {
   Pose2D robot;
@@ -64,7 +41,8 @@ class TebPlanner {
   const TimedElasticBand& band() const { return band_; }
   void reset();
 
-  // Building blocks, public for tests.
+  // Building blocks, public for tests (band.h, band_optimizer.h, feasibility.h, obstacles.h with
+  // this planner's configuration).
   // The plan from the point closest to the robot up to max length along it (and inside the grid).
   static std::vector<Pose2D> prunePlan(const std::vector<Pose2D>& plan, const Pose2D& robot, double max_length,
                                        const carolo_nav_core::CostGridView* grid);
@@ -85,7 +63,6 @@ class TebPlanner {
 
  private:
   void updateBand(const Pose2D& start, const std::vector<Pose2D>& plan);
-  void autoResize();
   Velocity command(const PlanRequest& request) const;
   Velocity brake(const PlanRequest& request) const;
 

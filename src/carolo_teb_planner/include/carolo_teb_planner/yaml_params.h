@@ -13,16 +13,16 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
 #include <carolo_params/params.h>
+#include <Eigen/Core>
 
 namespace carolo_teb_planner {
 
 struct YamlNode {
   enum class Kind { kScalar, kMap, kList };
   Kind kind = Kind::kScalar;
-  std::string scalar;  // kScalar: the text (quotes removed)
-  bool quoted = false;  // kScalar: "..." or '...' (a string, never a number or bool)
+  std::string scalar;                                 // kScalar: the text (quotes removed)
+  bool quoted = false;                                // kScalar: "..." or '...' (a string, never a number or bool)
   std::vector<std::pair<std::string, YamlNode>> map;  // kMap, in file order
   std::vector<YamlNode> list;                         // kList
 

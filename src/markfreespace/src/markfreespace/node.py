@@ -7,13 +7,13 @@ from typing import Any
 import numpy as np
 import rospy
 import tf2_ros
+from carolo_params.ros import checked, exit_on_error, private_getter
 from dynamic_reconfigure.server import Server
 from sensor_msgs.msg import LaserScan, PointCloud, PointCloud2
 from std_msgs.msg import Header
 
 from carolo_msgs.msg import Road as RoadMsg
 from carolo_params import ParameterError
-from carolo_params.ros import checked, exit_on_error, private_getter
 from markfreespace import core, params
 from markfreespace.cfg import MarkFreeSpaceConfig
 from markfreespace.ros_io import disc_cloud, road_from_msg, transform_matrix, xyz_cloud

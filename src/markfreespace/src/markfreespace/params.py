@@ -12,7 +12,6 @@ from typing import Any
 
 import carolo_params
 from carolo_params import Getter, ParameterError
-
 from markfreespace import core
 
 

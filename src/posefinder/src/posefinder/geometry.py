@@ -6,6 +6,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from carolo_course.geometry import wrap_angle
 
 # The scatter matrix of (nearly) collinear points is singular: its eigenvalue ratio below this
 # means a circle cannot be told from a line and the circle fit refuses.
@@ -40,10 +41,6 @@ class Pose2D:
     @property
     def heading(self) -> np.ndarray:
         return np.array([math.cos(self.yaw), math.sin(self.yaw)])
-
-
-def wrap_angle(a: float) -> float:
-    return math.remainder(a, 2.0 * math.pi)
 
 
 def finite_points(points: np.ndarray) -> np.ndarray:

@@ -1,14 +1,15 @@
 """ROS glue of the PoseFinder: road and map in, tf for the odom pose, move_base goals out."""
 from __future__ import annotations
 
-import dataclasses
-import math
 import threading
+from typing import Any
 
 import actionlib
 import numpy as np
 import rospy
 import tf2_ros
+from carolo_course.geometry import quat_to_yaw, yaw_to_quat
+from carolo_params.ros import checked, exit_on_error, private_getter
 from dynamic_reconfigure.server import Server
 from geometry_msgs.msg import PoseStamped, Quaternion
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
@@ -18,6 +19,8 @@ from std_msgs.msg import String
 
 from carolo_msgs.msg import Road as RoadMsg
 from carolo_msgs.msg import RoadLine
+from carolo_params import ParameterError
+from posefinder import params
 from posefinder.cfg import PoseFinderConfig
 from posefinder.core import LINE_NAMES, Goal, LineInput, Params, PoseFinder, RoadInput
 from posefinder.geometry import Pose2D
@@ -28,11 +31,11 @@ PATH_PREVIEW = 6.0  # m of predicted lane centre published for rviz
 
 
 def yaw_of(q: Quaternion) -> float:
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+    return quat_to_yaw((q.x, q.y, q.z, q.w))
 
 
 def quaternion(yaw: float) -> Quaternion:
-    return Quaternion(0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
+    return Quaternion(*yaw_to_quat(yaw))
 
 
 def pose_of(transform) -> Pose2D:
@@ -64,38 +67,39 @@ class PoseFinderNode:
     Out: goals to the move_base action at `rate`; ~goal (PoseStamped), ~prediction (Path),
     ~method (String) for rviz and tests."""
 
-    def __init__(self) -> None:
-        self.goal_frame = rospy.get_param("~goal_frame", "odom")
-        self.base_frame = rospy.get_param("~base_frame", "base_footprint")
-        self.map_frame = rospy.get_param("~map_frame", "map")
-        self.tf_timeout = float(rospy.get_param("~tf_timeout", 0.1))
+    def __init__(self, settings: params.NodeSettings, finder_params: Params) -> None:
+        self.goal_frame = settings.goal_frame
+        self.base_frame = settings.base_frame
+        self.map_frame = settings.map_frame
+        self.tf_timeout = settings.tf_timeout
         self.lock = threading.Lock()
-        self.finder = PoseFinder(Params())
+        self.finder = PoseFinder(finder_params)
         self.tf_buffer = tf2_ros.Buffer(rospy.Duration(10.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
-        self.client = actionlib.SimpleActionClient(rospy.get_param("~action", "move_base"), MoveBaseAction)
+        self.client = actionlib.SimpleActionClient(settings.action, MoveBaseAction)
         self.goal_pub = rospy.Publisher("~goal", PoseStamped, queue_size=2)
         self.path_pub = rospy.Publisher("~prediction", PathMsg, queue_size=2)
         self.method_pub = rospy.Publisher("~method", String, queue_size=2)
         self.timer: rospy.Timer | None = None
         self.timer_rate = 0.0
-        self.reconfigure = Server(PoseFinderConfig, self.on_reconfigure)
+        # a bad request (e.g. min_goal_dist above GoalDist) is rejected and the old values stay
+        self.reconfigure = Server(PoseFinderConfig, checked(self.validate_reconfigure, self.apply_params))
         rospy.Subscriber("roadDetection/road", RoadMsg, self.on_road, queue_size=2)
         rospy.Subscriber("map", OccupancyGrid, self.on_map, queue_size=1)
 
-    def on_reconfigure(self, config, _level):
-        names = {f.name for f in dataclasses.fields(Params)}
-        values = {k: config[k] for k in names if k in config}
+    def validate_reconfigure(self, config: dict[str, Any]) -> Params:
+        return params.finder_params(config.get, PoseFinderConfig)
+
+    def apply_params(self, finder_params: Params) -> None:
         with self.lock:
-            self.finder.params = dataclasses.replace(self.finder.params, **values)
-            rate = self.finder.params.rate
+            self.finder.params = finder_params
+            rate = finder_params.rate
         if rate != self.timer_rate:
             if self.timer is not None:
                 self.timer.shutdown()
             # reset: a clock jumping back (restarted simulation) must not end the timer thread
             self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_timer, reset=True)
             self.timer_rate = rate
-        return config
 
     def lookup(self, target: str, source: str, stamp: rospy.Time) -> Pose2D | None:
         try:
@@ -185,5 +189,9 @@ class PoseFinderNode:
 
 def main() -> None:
     rospy.init_node("posefinder")
-    PoseFinderNode()
+    try:
+        settings, finder_params = params.startup(private_getter(), PoseFinderConfig)
+    except ParameterError as error:
+        exit_on_error(error)
+    PoseFinderNode(settings, finder_params)
     rospy.spin()

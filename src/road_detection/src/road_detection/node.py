@@ -9,60 +9,30 @@ from collections import deque
 import numpy as np
 import rospy
 import tf2_ros
+from carolo_params.ros import exit_on_error, private_getter
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2
 from std_msgs.msg import Header
 from tf2_msgs.msg import TFMessage
 
 from carolo_msgs.msg import Road as RoadMsg
+from carolo_params import ParameterError
 from road_detection.edges import ImageFormatError
-from road_detection.ground_lookup import CropParams
 from road_detection.odometry import ConstantVelocity, OdometryBuffer, yaw_of
+from road_detection.params import Settings, read_settings
 from road_detection.pipeline import RoadDetector
-from road_detection.road_model import TrackerParams
 from road_detection.ros_io import cloud, mono_image, road_msg, transform_matrix
 
 WARN_PERIOD = 5.0  # s between repeats of one warning
 
 
-def param(name: str, default: float, lo: float, hi: float) -> float:
-    v = rospy.get_param("~" + name, default)
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or not lo <= v <= hi:
-        raise ValueError(f"parameter ~{name} must be a number within [{lo}, {hi}], got {v!r}")
-    return float(v)
-
-
-def read_params() -> tuple[CropParams, TrackerParams, int]:
-    crop = CropParams(
-        x_min=param("crop_x_min", 0.30, 0.0, 5.0), x_max=param("crop_x_max", 2.60, 0.1, 10.0),
-        y_max=param("crop_y_max", 2.20, 0.1, 10.0), line_width=param("line_width", 0.05, 0.005, 0.5),
-        point_spacing=param("point_spacing", 0.03, 0.0, 0.2))
-    gates = rospy.get_param("~gates", [0.15, 0.07])
-    if not isinstance(gates, list) or not gates or not all(isinstance(g, (int, float)) for g in gates):
-        raise ValueError(f"parameter ~gates must be a non-empty list of metres, got {gates!r}")
-    tracker = TrackerParams(
-        lane_width=param("lane_width", 0.9, 0.1, 5.0), min_lane_width=param("min_lane_width", 0.6, 0.1, 5.0),
-        max_lane_width=param("max_lane_width", 1.2, 0.1, 5.0),
-        max_start_angle=math.radians(param("max_start_angle_diff", 60.0, 5.0, 85.0)),
-        init_range=param("init_range", 1.4, 0.3, 5.0), gates=tuple(float(g) for g in gates),
-        knot_spacing=param("knot_spacing", 0.4, 0.06, 2.0), converged=param("converged", 0.01, 0.0, 1.0),
-        smoothness=param("smoothness", 4.0, 0.0, 1e4), max_curvature=param("max_curvature", 0.8, 0.05, 10.0),
-        min_line_points=int(param("min_line_points", 12, 1, 10000)),
-        min_points=int(param("min_points", 40, 1, 10000)), lost_after=int(param("lost_after", 5, 0, 1000)),
-        ahead=param("track_ahead", 3.6, 0.5, 10.0), identity_frames=int(param("identity_frames", 15, 1, 10000)))
-    threshold = int(param("edge_threshold", 60, 1, 254))
-    crop.check()
-    tracker.check()
-    return crop, tracker, threshold
-
-
 class RoadDetectionNode:
-    def __init__(self) -> None:
-        self.crop, self.tracker_params, self.threshold = read_params()
-        self.base_frame = rospy.get_param("~base_frame", "base_footprint")
-        self.odom_frame = rospy.get_param("~odom_frame", "odom")
-        self.odom_topic = rospy.get_param("~odom_topic", "")
-        self.max_odom_age = param("max_odom_age", 0.25, 0.0, 5.0)
+    def __init__(self, settings: Settings) -> None:
+        self.crop, self.tracker_params, self.threshold = settings.crop, settings.tracker, settings.edge_threshold
+        self.base_frame = settings.base_frame
+        self.odom_frame = settings.odom_frame
+        self.odom_topic = settings.odom_topic
+        self.max_odom_age = settings.max_odom_age
         self.tf = tf2_ros.Buffer(rospy.Duration(10.0))
         self.tf_listener = tf2_ros.TransformListener(self.tf)
         self.detector: RoadDetector | None = None
@@ -70,7 +40,7 @@ class RoadDetectionNode:
         self.info: CameraInfo | None = None
         self.prev_pose: np.ndarray | None = None
         self.prev_stamp = -math.inf
-        self.log_period = param("log_period", 30.0, 0.1, 3600.0)
+        self.log_period = settings.log_period
         self.next_log = -math.inf
         self.frames = self.found = 0
         self.odom = OdometryBuffer(self.max_odom_age)
@@ -193,8 +163,8 @@ class RoadDetectionNode:
 def main() -> None:
     rospy.init_node("road_detection")
     try:
-        RoadDetectionNode()
-    except ValueError as e:
-        rospy.logfatal(f"road_detection: {e}")
-        raise SystemExit(1) from e
+        settings = read_settings(private_getter())
+    except ParameterError as error:
+        exit_on_error(error)
+    RoadDetectionNode(settings)
     rospy.spin()

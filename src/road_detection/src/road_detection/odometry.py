@@ -7,8 +7,7 @@ import threading
 from collections import deque
 
 import numpy as np
-
-from carolo_course.geometry import planar_pose
+from carolo_course.geometry import planar_pose, quat_to_yaw, wrap_angle
 
 
 class OdometryBuffer:
@@ -47,12 +46,12 @@ class OdometryBuffer:
             if i >= 1:
                 (x0, y0, a0), dt = self.pose[i - 1], self.t[i] - self.t[i - 1]
                 f = (t - self.t[i]) / max(dt, 1e-9)
-                x, y, a = x + f * (x - x0), y + f * (y - y0), a + f * math.remainder(a - a0, 2 * math.pi)
+                x, y, a = x + f * (x - x0), y + f * (y - y0), a + f * wrap_angle(a - a0)
         return planar_pose(x, y, a)
 
 
 def yaw_of(q) -> float:  # noqa: ANN001 - geometry_msgs/Quaternion
-    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+    return quat_to_yaw((q.x, q.y, q.z, q.w))
 
 
 class ConstantVelocity:

@@ -1,16 +1,21 @@
 // Times the planner cores on the stack's 9 x 9 m / 0.05 m window: the global planner (A* and
 // Dijkstra) on a two-lane road with lane cost and an obstacle, and the TEB local planner driving
-// that road in closed loop (ideal unicycle) with warm starts. Prints JSON on stdout.
+// that road in closed loop (ideal unicycle) with warm starts, both with the deployed configuration
+// (carolo_bringup/config/navigation.yaml, GlobalPlanner and TebLocalPlannerROS). Prints JSON on stdout.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
 #include "carolo_global_planner/grid_planner.h"
+#include "carolo_global_planner/read_planner_params.h"
+#include "carolo_teb_planner/read_teb_config.h"
 #include "carolo_teb_planner/teb_planner.h"
+#include "carolo_teb_planner/yaml_params.h"
 
 namespace gp = carolo_global_planner;
 namespace tp = carolo_teb_planner;
@@ -72,8 +77,48 @@ std::vector<uint8_t> roadCostmap(int n, double res, double ox, double oy, const 
 
 }  // namespace
 
+constexpr const char* kUsage =
+    "usage: planner_benchmark [repeats (200)] [--config navigation.yaml]\n"
+    "Times the global planner (A*, Dijkstra) and the TEB's control cycle on the 9 x 9 m window with the\n"
+    "GlobalPlanner and TebLocalPlannerROS parameters of the configuration file (default: the deployed\n"
+    "carolo_bringup/config/navigation.yaml); prints JSON figures on stdout.\n";
+
 int main(int argc, char** argv) {
-  const int repeats = argc > 1 ? std::atoi(argv[1]) : 200;
+  int repeats = 200;
+  std::string config_path = CAROLO_NAVIGATION_YAML;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      std::printf("%s", kUsage);
+      return 0;
+    }
+    if (!std::strcmp(argv[i], "--config") && i + 1 < argc) {
+      config_path = argv[++i];
+    } else {
+      char* end = nullptr;
+      repeats = static_cast<int>(std::strtol(argv[i], &end, 10));
+      if (*end != '\0' || repeats < 1) {
+        std::fprintf(stderr, "bad argument '%s'\n%s", argv[i], kUsage);
+        return 2;
+      }
+    }
+  }
+  gp::PlannerParams deployed_global;
+  tp::TebConfig c;
+  double controller_frequency = 0.0, planner_frequency = 0.0;
+  try {
+    deployed_global = gp::readPlannerParams(tp::YamlParams::load(config_path, "GlobalPlanner"));
+    c = tp::readTebConfig(tp::YamlParams::load(config_path, "TebLocalPlannerROS"));
+    // The navigator's rates (its own parameters, with its defaults) set the closed loop's timing.
+    const tp::YamlParams navigator = tp::YamlParams::load(config_path, "");
+    controller_frequency = navigator.read("controller_frequency", 5.0);
+    planner_frequency = navigator.read("planner_frequency", 1.0);
+    carolo_params::checkRange(navigator.prefix() + "controller_frequency", controller_frequency, 0.1, 1000.0);
+    carolo_params::checkRange(navigator.prefix() + "planner_frequency", planner_frequency, 0.01, controller_frequency);
+  } catch (const carolo_params::ParameterError& e) {
+    std::fprintf(stderr, "planner_benchmark: %s\n", e.what());
+    return 2;
+  }
+  std::fprintf(stderr, "planner_benchmark: configuration from %s\n", config_path.c_str());
   const int n = 180;
   const double res = 0.05;
   Road road;
@@ -97,9 +142,8 @@ int main(int argc, char** argv) {
   const CostGridView open_grid{n, n, res, ox, oy, open_costs.data()};
   for (const bool diagonal : {false, true}) {
     for (const bool dijkstra : {false, true}) {
-      gp::PlannerParams p;
-      p.use_dijkstra = dijkstra;
-      p.default_tolerance = 1.0;
+      gp::PlannerParams p = deployed_global;
+      p.use_dijkstra = dijkstra;  // the benchmark compares both searches
       gp::GridPlanner planner(p);
       std::vector<double> t;
       gp::PlanResult r;
@@ -121,20 +165,12 @@ int main(int argc, char** argv) {
     }
   }
 
-  // Local: drive along the road in closed loop (ideal unicycle), the global plan renewed every 5
-  // control cycles as the navigator does (planner 1 Hz, controller 5 Hz); with and without an obstacle.
-  tp::TebConfig c;
-  c.max_global_plan_lookahead_dist = 2.0;
-  c.global_plan_viapoint_sep = 0.5;
-  c.weight_viapoint = 5.0;
-  c.max_vel_x = 0.7;
-  c.max_vel_x_backwards = 0.2;
-  c.max_vel_theta = 0.3;
-  c.acc_lim_x = 0.5;
-  c.acc_lim_theta = 0.3;
-  c.min_obstacle_dist = 0.25;
-  c.weight_obstacle = 200;
-  c.weight_kinematics_forward_drive = 900;
+  // Local: drive along the road in closed loop (ideal unicycle) for 12 s, the global plan renewed at
+  // the navigator's planner_frequency, a TEB cycle at its controller_frequency; with and without an
+  // obstacle.
+  const double period = 1.0 / controller_frequency;
+  const int replan_every = std::max(1, static_cast<int>(std::lround(controller_frequency / planner_frequency)));
+  const int drive_cycles = static_cast<int>(std::lround(12.0 / period));
   std::vector<double> all_cycles;
   for (const bool obstacle : {false, true}) {
     const auto local_costs = roadCostmap(n, res, ox, oy, road, obstacle, false);
@@ -148,15 +184,12 @@ int main(int argc, char** argv) {
     const int runs = std::max(1, repeats / 50);
     for (int run = 0; run < runs; ++run) {
       tp::TebPlanner planner(c);
-      gp::PlannerParams gparams;
-      gparams.default_tolerance = 1.0;
-      gp::GridPlanner global(gparams);
+      gp::GridPlanner global(deployed_global);
       tp::Pose2D pose{start.x, start.y, 0.0};
       tp::Velocity vel;
       std::vector<tp::Pose2D> plan;
-      const double period = 0.2;
-      for (int k = 0; k < 60; ++k) {
-        if (k % 5 == 0) {
+      for (int k = 0; k < drive_cycles; ++k) {
+        if (k % replan_every == 0) {
           const auto g = global.plan(lane_grid, {pose.x, pose.y, pose.theta}, goal);
           if (g.ok()) {
             plan.clear();

@@ -1,0 +1,75 @@
+#ifndef CAROLO_SLAM_SUBMAP_GRID_H_
+#define CAROLO_SLAM_SUBMAP_GRID_H_
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace carolo_slam {
+
+/** A dense float grid; cell (ix, iy) has its centre at origin + resolution * (ix, iy). */
+struct FloatGrid {
+  double resolution = 0.05;
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  int width = 0;
+  int height = 0;
+  std::vector<float> values;
+
+  /** Value of the cell containing point (0 outside the grid). */
+  float nearest(double x, double y) const {
+    const int ix = static_cast<int>(std::lround((x - origin.x()) / resolution));
+    const int iy = static_cast<int>(std::lround((y - origin.y()) / resolution));
+    if (ix < 0 || iy < 0 || ix >= width || iy >= height) return 0.0f;
+    return values[static_cast<size_t>(iy) * width + ix];
+  }
+};
+
+/**
+ * The grid of one submap, in the submap's own frame. Two layers over the same cells:
+ * - hits: how many inserted points fell into each cell (what the occupancy map is made of);
+ * - likelihood: the maximum over inserted points of a Gaussian of the distance to the point, in [0, 1]
+ *   (a likelihood field). Road markings are a few centimetres wide, so a hit grid alone would give
+ *   the matcher no gradient a cell away from a line; the Gaussian widens the basin of convergence to
+ *   about 2 sigma while the maximum (not a sum) keeps the peak on the line however often it is seen.
+ * Only hits are inserted (no ray casting): the markings and the static obstacles are what is matched
+ * and mapped. The grid grows as points arrive.
+ */
+class SubmapGrid {
+ public:
+  SubmapGrid(double resolution, double likelihood_sigma);
+
+  /** Inserts points given in the submap frame. */
+  void insert(const std::vector<Eigen::Vector2d>& points);
+  /** Marks a cell hit hit_count times (used to build a submap from a saved map). */
+  void insertHits(const Eigen::Vector2d& point, int hit_count);
+  /** Builds the coarse (max-pooled) likelihood used by the correlative search; call when no more inserts come. */
+  void buildCoarse(int pool_factor);
+
+  double resolution() const { return likelihood_.resolution; }
+  const FloatGrid& likelihood() const { return likelihood_; }
+  const FloatGrid& coarseLikelihood() const { return coarse_; }
+  int width() const { return likelihood_.width; }
+  int height() const { return likelihood_.height; }
+  uint16_t hits(int ix, int iy) const { return hits_[static_cast<size_t>(iy) * width() + ix]; }
+  Eigen::Vector2d cellCenter(int ix, int iy) const {
+    return likelihood_.origin + likelihood_.resolution * Eigen::Vector2d(ix, iy);
+  }
+  size_t memoryBytes() const;
+
+ private:
+  void growToInclude(int min_kx, int min_ky, int max_kx, int max_ky);
+  void stamp(int kx, int ky, int hit_increment);
+
+  double sigma_;
+  int kernel_radius_;
+  std::vector<float> kernel_;
+  int min_kx_ = 0, min_ky_ = 0;  // lattice index of cell (0, 0): lattice cell k is centred at k * resolution
+  FloatGrid likelihood_;
+  FloatGrid coarse_;
+  std::vector<uint16_t> hits_;
+};
+
+}  // namespace carolo_slam
+
+#endif  // CAROLO_SLAM_SUBMAP_GRID_H_

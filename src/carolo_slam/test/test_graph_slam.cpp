@@ -1,0 +1,188 @@
+// GraphSlam on the synthetic circuit with drifting odometry: loop closure against truth, bounded cost over
+// many laps, the map against the markings, poor input, and localisation on a saved map.
+
+#include "carolo_slam/graph_slam.h"
+#include "synthetic_circuit.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+
+namespace carolo_slam {
+namespace {
+
+using test::DriftingOdometry;
+using test::SyntheticCircuit;
+
+constexpr double kStep = 0.1;  // m between scans (1 m/s at 10 Hz)
+
+struct Drive {
+  SyntheticCircuit circuit;
+  DriftingOdometry odometry{1.02, 0.01};  // 2 % scale error, 0.01 rad/m heading drift
+  std::mt19937 rng{7};
+  double s = 0.0;
+  double time = 0.0;
+  Pose2D last_truth, last_odom;
+  ScanResult last_result;
+
+  ScanResult step(GraphSlam* slam) {
+    last_truth = circuit.robotPose(s);
+    last_odom = odometry.update(last_truth);
+    last_result = slam->addScan(time, last_odom, circuit.scan(last_truth, &rng));
+    // The node runs this in a background thread; here it runs in line, deterministically.
+    if (slam->optimizationPending()) slam->runOptimization();
+    s += kStep;
+    time += 0.1;
+    return last_result;
+  }
+  /** The pose SLAM reports now (map_to_odom * odom, after any optimisation of this step). */
+  Pose2D estimate(const GraphSlam& slam) const { return slam.mapToOdom() * last_odom; }
+  int scansPerLap() const { return static_cast<int>(std::round(circuit.lapLength() / kStep)); }
+};
+
+TEST(GraphSlam, LoopClosureBringsTheDriftDown) {
+  GraphSlam slam{SlamOptions()};
+  Drive drive;
+  int loop_closures = 0;
+  double worst_lap3 = 0.0;
+  const int laps = 3;
+  for (int i = 0; i < laps * drive.scansPerLap(); ++i) {
+    loop_closures += drive.step(&slam).loop_closed;
+    if (i >= 2 * drive.scansPerLap()) {
+      worst_lap3 = std::max(worst_lap3, translationDistance(drive.estimate(slam), drive.last_truth));
+    }
+  }
+  const double odom_error = translationDistance(drive.last_odom, drive.last_truth);
+  const double slam_error = translationDistance(drive.estimate(slam), drive.last_truth);
+  const double slam_angle_error = angleDistance(drive.estimate(slam), drive.last_truth);
+  std::printf("[ figures  ] after %d laps: odometry error %.3f m, SLAM error %.3f m / %.4f rad, worst in lap 3 %.3f m, "
+              "%d loop closures\n", laps, odom_error, slam_error, slam_angle_error, worst_lap3, loop_closures);
+  EXPECT_GT(odom_error, 1.0);  // the drift is real
+  EXPECT_GE(loop_closures, 1);
+  EXPECT_LT(slam_error, 0.05);
+  EXPECT_LT(slam_angle_error, 0.02);
+  EXPECT_LT(worst_lap3, 0.1);
+  EXPECT_EQ(slam.stats().mode, SlamMode::kLocalization);
+}
+
+TEST(GraphSlam, CostStaysBoundedOverManyLaps) {
+  GraphSlam slam{SlamOptions()};
+  Drive drive;
+  const int laps = 8;
+  SlamStats after_lap2;
+  std::vector<double> lap_ms(laps, 0.0);
+  double worst_late_error = 0.0;
+  for (int lap = 0; lap < laps; ++lap) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < drive.scansPerLap(); ++i) {
+      drive.step(&slam);
+      if (lap >= 2) worst_late_error = std::max(worst_late_error, translationDistance(drive.estimate(slam), drive.last_truth));
+    }
+    lap_ms[lap] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() /
+                  drive.scansPerLap();
+    if (lap == 1) after_lap2 = slam.stats();
+  }
+  const SlamStats end = slam.stats();
+  std::printf("[ figures  ] after lap 2: %d nodes, %d submaps, %d constraints, %.1f MB; after lap %d: %d, %d, %d, %.1f MB\n",
+              after_lap2.num_nodes, after_lap2.num_submaps, after_lap2.num_constraints, after_lap2.grid_memory_bytes / 1e6,
+              laps, end.num_nodes, end.num_submaps, end.num_constraints, end.grid_memory_bytes / 1e6);
+  std::printf("[ figures  ] ms per scan by lap:");
+  for (double ms : lap_ms) std::printf(" %.2f", ms);
+  std::printf("; worst error in laps 3-%d: %.3f m\n", laps, worst_late_error);
+  EXPECT_EQ(end.num_nodes, after_lap2.num_nodes);
+  EXPECT_EQ(end.num_submaps, after_lap2.num_submaps);
+  EXPECT_EQ(end.num_constraints, after_lap2.num_constraints);
+  EXPECT_EQ(end.grid_memory_bytes, after_lap2.grid_memory_bytes);
+  EXPECT_LT(worst_late_error, 0.1);
+}
+
+TEST(GraphSlam, MapCellsLieOnTheMarkings) {
+  GraphSlam slam{SlamOptions()};
+  Drive drive;
+  for (int i = 0; i < 3 * drive.scansPerLap(); ++i) drive.step(&slam);
+  const OccupancyMap map = slam.buildMap();
+  ASSERT_GT(map.width, 0);
+  double sum2 = 0.0;
+  int occupied = 0, far = 0;
+  for (int iy = 0; iy < map.height; ++iy) {
+    for (int ix = 0; ix < map.width; ++ix) {
+      if (map.data[static_cast<size_t>(iy) * map.width + ix] != 100) continue;
+      const Eigen::Vector2d center(map.origin_x + (ix + 0.5) * map.resolution, map.origin_y + (iy + 0.5) * map.resolution);
+      const double d = drive.circuit.distanceToStructure(center);
+      sum2 += d * d;
+      far += d > 0.05;
+      ++occupied;
+    }
+  }
+  const double rms = std::sqrt(sum2 / occupied);
+  std::printf("[ figures  ] map: %d occupied cells, rms distance to the markings %.4f m, %.2f %% farther than 5 cm\n",
+              occupied, rms, 100.0 * far / occupied);
+  EXPECT_GT(occupied, 1000);
+  // A cell centre is up to 1.8 cm from a point inside it; 1 cm point noise; submaps of different laps agree
+  // to about a centimetre: 2.5 cm (one cell) rms.
+  EXPECT_LT(rms, 0.025);
+  EXPECT_LT(far, occupied / 100);
+}
+
+TEST(GraphSlam, PoorInputKeepsTheOdometryPrior) {
+  GraphSlam slam{SlamOptions()};
+  Drive drive;
+  for (int i = 0; i < 40; ++i) drive.step(&slam);
+  // Too few points: the prior, no jump, reported.
+  const Pose2D odom = drive.odometry.update(drive.circuit.robotPose(drive.s));
+  const Pose2D prior = slam.mapToOdom() * odom;
+  const ScanResult few = slam.addScan(drive.time, odom, {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(1.0, 0.1)});
+  EXPECT_FALSE(few.matched);
+  EXPECT_NE(few.quality, "good");
+  EXPECT_NEAR(translationDistance(few.pose, prior), 0.0, 1e-9);
+  // Points that match nothing (a scan from elsewhere): the prior again.
+  std::vector<Eigen::Vector2d> junk;
+  for (int i = 0; i < 200; ++i) junk.emplace_back(0.5 + 0.01 * i, 3.0 + 0.3 * std::sin(0.2 * i));
+  const ScanResult poor = slam.addScan(drive.time + 0.1, odom, junk);
+  EXPECT_FALSE(poor.matched);
+  EXPECT_NEAR(translationDistance(poor.pose, prior), 0.0, 1e-9);
+  EXPECT_GT(poor.covariance(0, 0), few.covariance(0, 0) - 1e-12);
+  // No points at all: no crash, the prior.
+  EXPECT_FALSE(slam.addScan(drive.time + 0.2, odom, {}).matched);
+}
+
+TEST(GraphSlam, ResetOdometryCarriesOn) {
+  GraphSlam slam{SlamOptions()};
+  Drive drive;
+  for (int i = 0; i < 60; ++i) drive.step(&slam);
+  const int nodes = slam.stats().num_nodes;
+  slam.resetOdometry();
+  for (int i = 0; i < 20; ++i) drive.step(&slam);
+  EXPECT_GT(slam.stats().num_nodes, nodes);
+  EXPECT_LT(translationDistance(drive.estimate(slam), drive.last_truth), 0.1);
+}
+
+TEST(GraphSlam, LocalizesOnASavedMap) {
+  OccupancyMap map;
+  {
+    GraphSlam mapping{SlamOptions()};
+    Drive drive;
+    for (int i = 0; i < 2 * drive.scansPerLap(); ++i) drive.step(&mapping);
+    map = mapping.buildMap();
+  }
+  GraphSlam slam{SlamOptions()};
+  ASSERT_TRUE(slam.loadMap(map));
+  Drive drive;
+  drive.s = 3.0;  // start somewhere else than the mapping run, with a wrong initial guess
+  const Pose2D truth = drive.circuit.robotPose(drive.s);
+  slam.setInitialPose(Pose2D(truth.x + 0.3, truth.y - 0.2, truth.theta + 0.1));
+  double worst = 0.0;
+  for (int i = 0; i < drive.scansPerLap(); ++i) {
+    drive.step(&slam);
+    if (i >= 5) worst = std::max(worst, translationDistance(drive.estimate(slam), drive.last_truth));
+  }
+  const SlamStats stats = slam.stats();
+  std::printf("[ figures  ] localisation on a saved map: worst error %.3f m over a lap (after 5 scans)\n", worst);
+  EXPECT_LT(worst, 0.08);
+  EXPECT_EQ(stats.num_nodes, 0);
+  EXPECT_EQ(stats.num_submaps, 1);
+}
+
+}  // namespace
+}  // namespace carolo_slam

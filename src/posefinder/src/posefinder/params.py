@@ -1,0 +1,73 @@
+"""The PoseFinder's parameters through the workspace policy (carolo_params), without ROS.
+
+The node reads everything once at start-up (`startup`); a bad value raises ParameterError and the
+node stops. A dynamic_reconfigure request goes through the same checks (`finder_params`): the .cfg's
+types and ranges (from the generated Config module, the one source of them) plus the constraint
+between parameters the .cfg cannot express (min_goal_dist <= GoalDist).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import carolo_params
+from carolo_params import Getter, ParameterError
+from posefinder.core import Params
+
+
+@dataclass(frozen=True)
+class NodeSettings:
+    """Read once at start-up (not in the .cfg)."""
+
+    goal_frame: str = "odom"
+    base_frame: str = "base_footprint"
+    map_frame: str = "map"
+    tf_timeout: float = 0.1  # s to wait for odom -> base_footprint at a road's stamp
+    action: str = "move_base"
+
+
+def read_settings(get: Getter) -> NodeSettings:
+    d = NodeSettings()
+    return NodeSettings(
+        goal_frame=carolo_params.string(get, "goal_frame", d.goal_frame),
+        base_frame=carolo_params.string(get, "base_frame", d.base_frame),
+        map_frame=carolo_params.string(get, "map_frame", d.map_frame),
+        tf_timeout=carolo_params.number(get, "tf_timeout", d.tf_timeout, 0.0, 10.0),
+        action=carolo_params.string(get, "action", d.action),
+    )
+
+
+def cfg_values(get: Getter, cfg: Any) -> dict[str, Any]:
+    """Every parameter of the generated dynamic_reconfigure module `cfg` read with its .cfg type,
+    default and range (dynamic_reconfigure would clamp an out-of-range start value silently)."""
+    values: dict[str, Any] = {}
+    for name, kind in cfg.type.items():
+        default, low, high = cfg.defaults[name], cfg.min[name], cfg.max[name]
+        if kind == "int":
+            values[name] = carolo_params.integer(get, name, default, low, high)
+        elif kind == "double":
+            values[name] = carolo_params.number(get, name, default, low, high)
+        elif kind == "bool":
+            values[name] = carolo_params.boolean(get, name, default)
+        else:
+            values[name] = carolo_params.string(get, name, default)
+    return values
+
+
+def check_goal_distances(params: Params) -> Params:
+    """The goal is never nearer than min_goal_dist and normally GoalDist ahead: a minimum above the
+    nominal distance would silently be capped by the core."""
+    if params.min_goal_dist > params.GoalDist:
+        raise ParameterError(f"parameter 'min_goal_dist' = {params.min_goal_dist:g} is outside "
+                             f"[0.1, GoalDist = {params.GoalDist:g}]")
+    return params
+
+
+def finder_params(get: Getter, cfg: Any) -> Params:
+    """The core's parameters from the .cfg parameters (start-up or a reconfigure request)."""
+    return check_goal_distances(Params(**cfg_values(get, cfg)))
+
+
+def startup(get: Getter, cfg: Any) -> tuple[NodeSettings, Params]:
+    """All of the node's parameters, or ParameterError naming the first bad one."""
+    return read_settings(get), finder_params(get, cfg)
