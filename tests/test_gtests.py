@@ -29,7 +29,8 @@ def test_gtest_binaries_were_built() -> None:
     with_tests = {p.parents[1].name for p in gtest_sources()}
     built = {p.parent.name for p in BINARIES}
     assert with_tests, "no gtest sources found under src/*/test/"
-    assert with_tests <= built, f"packages with gtest sources but no test_* binary in devel/lib: {sorted(with_tests - built)}"
+    missing = sorted(with_tests - built)
+    assert not missing, f"packages with gtest sources but no test_* binary in devel/lib: {missing}"
 
 
 @pytest.mark.parametrize("binary", BINARIES, ids=[f"{p.parent.name}/{p.name}" for p in BINARIES])

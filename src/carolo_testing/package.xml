@@ -12,6 +12,8 @@
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rosgraph</exec_depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>rostest</exec_depend>
+  <exec_depend>rosbash</exec_depend>
   <exec_depend>catkin</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-psutil</exec_depend>

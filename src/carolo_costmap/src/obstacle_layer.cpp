@@ -140,37 +140,30 @@ void ObstacleLayer::onInitialize() {
   }
 }
 
-void ObstacleLayer::laserScanCallback(const sensor_msgs::LaserScanConstPtr& message,
-                                      const std::shared_ptr<ObservationBuffer>& buffer) {
+void ObstacleLayer::bufferObservation(const std::shared_ptr<ObservationBuffer>& buffer, const char* kind,
+                                      const std::function<std::string()>& add) {
   try {
-    const std::string dropped = buffer->bufferScan(*message, false);
+    const std::string dropped = add();
     if (!dropped.empty())
-      ROS_WARN_THROTTLE(5.0, "%s: scan on '%s': %s", name_.c_str(), buffer->topicName().c_str(), dropped.c_str());
+      ROS_WARN_THROTTLE(5.0, "%s: %s on '%s': %s", name_.c_str(), kind, buffer->topicName().c_str(), dropped.c_str());
   } catch (const ObservationError& e) {
     warnDropped(buffer->topicName(), e.what());
   }
+}
+
+void ObstacleLayer::laserScanCallback(const sensor_msgs::LaserScanConstPtr& message,
+                                      const std::shared_ptr<ObservationBuffer>& buffer) {
+  bufferObservation(buffer, "scan", [&]() { return buffer->bufferScan(*message, false); });
 }
 
 void ObstacleLayer::laserScanValidInfCallback(const sensor_msgs::LaserScanConstPtr& message,
                                               const std::shared_ptr<ObservationBuffer>& buffer) {
-  try {
-    const std::string dropped = buffer->bufferScan(*message, true);
-    if (!dropped.empty())
-      ROS_WARN_THROTTLE(5.0, "%s: scan on '%s': %s", name_.c_str(), buffer->topicName().c_str(), dropped.c_str());
-  } catch (const ObservationError& e) {
-    warnDropped(buffer->topicName(), e.what());
-  }
+  bufferObservation(buffer, "scan", [&]() { return buffer->bufferScan(*message, true); });
 }
 
 void ObstacleLayer::pointCloud2Callback(const sensor_msgs::PointCloud2ConstPtr& message,
                                         const std::shared_ptr<ObservationBuffer>& buffer) {
-  try {
-    const std::string dropped = buffer->bufferCloud(*message);
-    if (!dropped.empty())
-      ROS_WARN_THROTTLE(5.0, "%s: cloud on '%s': %s", name_.c_str(), buffer->topicName().c_str(), dropped.c_str());
-  } catch (const ObservationError& e) {
-    warnDropped(buffer->topicName(), e.what());
-  }
+  bufferObservation(buffer, "cloud", [&]() { return buffer->bufferCloud(*message); });
 }
 
 void ObstacleLayer::pointCloudCallback(const sensor_msgs::PointCloudConstPtr& message,

@@ -2,8 +2,12 @@
 """costmap_node stops (exit code 1) on invalid parameters with a fatal message naming the parameter.
 
 The test node sets each node's parameters (those under ".." one level above the costmap), runs
-costmap_node under that name and reads its output.
+costmap_node under that name and reads its output. The cases are CASES below, or the private
+parameter ~cases ({node: {params: {...}, error: "..."}}) when the .test file sets one, so that
+packages with layer plugins (dynamic_cost_layer) check theirs with this script.
 """
+from __future__ import annotations
+
 import subprocess
 import unittest
 
@@ -12,7 +16,7 @@ import rostest
 
 TIMEOUT = 30.0
 SCAN_LAYER = [{"name": "obstacle_layer", "type": "carolo_costmap::ObstacleLayer"}]
-CASES = {
+CASES: dict[str, tuple[dict, str]] = {
     "bad_range": (
         {"plugins": SCAN_LAYER,
          "obstacle_layer": {"observation_sources": "scan",
@@ -62,7 +66,10 @@ class TestBadParams(unittest.TestCase):
         rospy.init_node("rt_costmap_node_bad_params")
 
     def test_each_bad_parameter_is_named(self) -> None:
-        for name, (params, needle) in CASES.items():
+        given = rospy.get_param("~cases", None)
+        cases = CASES if given is None else {name: (case["params"], case["error"]) for name, case in given.items()}
+        self.assertTrue(cases)
+        for name, (params, needle) in cases.items():
             with self.subTest(node=name):
                 costmap = {key: value for key, value in params.items() if key != ".."}
                 rospy.set_param(f"/{name}/costmap", costmap)

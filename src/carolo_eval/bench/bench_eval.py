@@ -3,15 +3,12 @@
 the stack's real-time factor) and of the offline analysis, on a constructed lap of obstacles_right."""
 from __future__ import annotations
 
-import sys
 import time
-from pathlib import Path
 
-
-from carolo_testing.bench_util import machine, write_result
+from carolo_course.track import load_scenario
 from carolo_eval.metrics import ScenarioEvaluator
 from carolo_sim.oracle import OracleDriver
-from carolo_course.track import load_scenario
+from carolo_testing.bench_util import machine, write_result
 
 RATE = 50.0
 SPEED = 0.7

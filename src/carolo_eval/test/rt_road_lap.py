@@ -10,10 +10,10 @@ from pathlib import Path
 
 import rospy
 import rostest
-from carolo_testing.lap_monitor import LapProgress
-from nav_msgs.msg import Odometry
 from carolo_course.road_truth import format_summary
 from carolo_eval.road_evaluation import GroundTruthEvaluator
+from carolo_testing.lap_monitor import LapProgress
+from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Image, PointCloud2
 
 from carolo_msgs.msg import Road

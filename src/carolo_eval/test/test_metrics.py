@@ -7,8 +7,8 @@ from collections.abc import Callable
 
 import numpy as np
 import pytest
-from carolo_eval.metrics import EvalParams, ScenarioEvaluator, Window
 from carolo_course.track import Scenario, load_scenario
+from carolo_eval.metrics import EvalParams, ScenarioEvaluator, Window
 
 RATE = 20.0   # Hz of the constructed ground truth
 SPEED = 1.0   # m/s along the centre line

@@ -64,3 +64,18 @@ def test_reconfigure_rejects_a_bad_request_and_keeps_the_old_values():
     assert callback(good, 0) is good and applied == [2.0]
     assert callback(bad, 0) is good and applied == [2.0]   # rejected: the server gets the old values
     assert callback({"gain": 3.0}, 0) == {"gain": 3.0} and applied == [2.0, 3.0]
+
+
+def test_reconfigure_values_take_type_default_and_range_from_the_cfg_module():
+    from types import SimpleNamespace
+
+    cfg = SimpleNamespace(type={"gain": "double", "n": "int", "on": "bool", "frame": "str"},
+                          defaults={"gain": 1.0, "n": 3, "on": True, "frame": "odom"},
+                          min={"gain": 0.0, "n": 1, "on": False, "frame": ""},
+                          max={"gain": 5.0, "n": 9, "on": True, "frame": ""})
+    assert cp.reconfigure_values(getter({}), cfg) == {"gain": 1.0, "n": 3, "on": True, "frame": "odom"}
+    assert cp.reconfigure_values(getter({"n": 7}), cfg)["n"] == 7
+    with pytest.raises(cp.ParameterError, match=r"'gain' = 6.0 is outside \[0, 5\]"):
+        cp.reconfigure_values(getter({"gain": 6.0}), cfg)
+    with pytest.raises(cp.ParameterError, match="'n' must be an integer"):
+        cp.reconfigure_values(getter({"n": 2.5}), cfg)

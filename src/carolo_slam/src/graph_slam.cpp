@@ -1,6 +1,6 @@
 #include "carolo_slam/graph_slam.h"
 
-#include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <chrono>

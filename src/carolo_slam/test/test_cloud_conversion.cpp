@@ -67,3 +67,8 @@ TEST(CloudConversion, NamesWhatIsWrong) {
 
 }  // namespace
 }  // namespace carolo_slam
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -186,3 +186,8 @@ TEST(GraphSlam, LocalizesOnASavedMap) {
 
 }  // namespace
 }  // namespace carolo_slam
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -94,3 +94,8 @@ TEST(MapIo, ReportsBadFiles) {
 
 }  // namespace
 }  // namespace carolo_slam
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

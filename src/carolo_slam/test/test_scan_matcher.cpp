@@ -138,3 +138,8 @@ TEST(VoxelFilter, KeepsOnePointPerVoxelAndCapsTheCount) {
 
 }  // namespace
 }  // namespace carolo_slam
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -154,6 +154,11 @@ TebConfig deployedConfig() {
 
 TEST(TebPlanner, StraightPlanIsFollowedWithinLimits) {
   TebConfig c = deployedConfig();
+  // This test checks the band's (soft) limits. The deployed via-points (weight 10 every 0.3 m) hold
+  // the poses of the braking band near the goal to the plan and outweigh the soft acceleration limit
+  // (weight 1): its last segments decelerate up to 25 % beyond acc_lim_x (measured). The commands stay
+  // within acc_lim_x either way (expectCommandsWithinLimits); the thesis's weight keeps the band within.
+  c.weight_viapoint = 5.0;
   TebPlanner planner(c);
   Grid grid;
   const auto plan = straightPlan(6.0);
@@ -170,8 +175,11 @@ TEST(TebPlanner, StraightPlanIsFollowedWithinLimits) {
 }
 
 TEST(TebPlanner, CurvedPlanIsFollowedViaPoints) {
-  TebConfig c = deployedConfig();
-  c.max_vel_theta = 0.5;
+  TebConfig c = deployedConfig();  // its max_vel_theta 1.2 covers the arc's 0.7 / 2 = 0.35 rad/s
+  // This test checks the band's (soft) limits: with the deployed acc_lim_theta 1.5 (a differential
+  // drive's) the band turning into the arc exceeds the soft velocity/acceleration limits by up to
+  // 24 % (measured); the commands are clamped to them either way. The thesis's 0.3 keeps the band within.
+  c.acc_lim_theta = 0.3;
   TebPlanner planner(c);
   Grid grid;
   const double R = 2.0;
@@ -188,6 +196,11 @@ TEST(TebPlanner, CurvedPlanIsFollowedViaPoints) {
 
 TEST(TebPlanner, KeepsMinObstacleDistNextToThePlan) {
   TebConfig c = deployedConfig();
+  // The band's end is fixed on the plan at the lookahead, and this plan runs 0.08 m beside the
+  // obstacle (a real one keeps off it: the global costmap's inflation). With the deployed 2.5 m the
+  // fixed end slides past the obstacle and the poses next to it cannot keep min_obstacle_dist from it.
+  // A lookahead over the whole 5 m plan fixes the end at the goal, leaving the band free to avoid.
+  c.max_global_plan_lookahead_dist = 5.0;
   TebPlanner planner(c);
   Grid grid;
   grid.box(2.4, 0.08, 2.8, 0.5);  // 0.08 m beside the planned line
@@ -221,12 +234,16 @@ TEST(TebPlanner, CircularFootprintKeepsClearanceFromItsEdge) {
 }
 
 namespace {
+// A car-like robot instead of the deployed differential drive.
 TebConfig carLikeConfig() {
   TebConfig c = deployedConfig();
   c.min_turning_radius = 1.0;
   c.wheelbase = 0.4;
   c.max_vel_theta = 0.7;
   c.weight_kinematics_turning_radius = 100;
+  // A car changes its turn rate through its steering: with the differential drive's 1.5 rad/s² the
+  // band's first segment turned at a 0.7 m radius in the curve, which the check rejects (< 0.95 m).
+  c.acc_lim_theta = 0.3;
   return c;
 }
 

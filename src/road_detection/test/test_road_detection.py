@@ -160,14 +160,3 @@ def test_same_frames_same_roads(cam_default):
             coeffs.append(res.road.right.coefficients + res.road.middle.coefficients)
         outs.append(coeffs)
     assert outs[0] == outs[1]
-
-
-@pytest.mark.parametrize("odometry", [True, False])
-def test_lane_change_past_an_obstacle(odometry):
-    """Overtaking a right-lane obstacle (the robot turns up to ~50° against the road), with and
-    without odometry: never swapped, always found."""
-    from carolo_eval.road_offline import run_lap
-    r = run_lap("obstacles_right", 18.0, 24.0, odometry=odometry)
-    s = r.acc.summary()
-    assert s.frames > 200 and s.detection_rate == 1.0 and s.swapped == 0
-    assert s.median_error < 0.01 and s.p95_error < 0.03

@@ -82,6 +82,9 @@ class ObstacleLayer : public CostmapLayer {
   template <typename Message>
   void subscribeSource(ros::NodeHandle& g_nh, const std::string& topic,
                        const std::function<void(const boost::shared_ptr<const Message>&)>& callback);
+  /** Runs add (which buffers one message); warns about dropped points or a dropped message. */
+  void bufferObservation(const std::shared_ptr<ObservationBuffer>& buffer, const char* kind,
+                         const std::function<std::string()>& add);
   void warnDropped(const std::string& topic, const std::string& what) const;
 };
 }  // namespace carolo_costmap

@@ -16,6 +16,7 @@ import numpy as np
 
 from carolo_course.faults import FAULT_SCHEMA, Fault
 from carolo_course.geometry import wrap_angle
+from carolo_course.roadside import ROADSIDE_SCHEMA, RoadsideObject, parse_roadside, roadside_problem
 from carolo_course.schema import Schema, SchemaError, read_yaml, validate, with_defaults
 
 PKG_DIR = Path(__file__).resolve().parents[2]
@@ -74,6 +75,8 @@ SCENARIO_SCHEMA: Schema = {
         "track": {"type": "string", "description": "a shipped track name or a file relative to the scenario"},
         "robot": ROBOT_START_SCHEMA,
         "obstacles": {"type": ["array", "null"], "items": OBSTACLE_SCHEMA},
+        "roadside": {"type": ["array", "null"], "items": ROADSIDE_SCHEMA,
+                     "description": "objects beside the road (carolo_course.roadside)"},
         "faults": {"type": ["array", "null"], "items": FAULT_SCHEMA},
     },
 }
@@ -262,6 +265,7 @@ class Scenario:
     obstacles: list[Obstacle] = field(default_factory=list)
     source: str = ""
     faults: list[Fault] = field(default_factory=list)
+    roadside: list[RoadsideObject] = field(default_factory=list)
 
     def start_pose(self) -> tuple[float, float, float]:
         off = self.track.lane_offset(self.robot_lane) + self.robot_offset
@@ -349,6 +353,18 @@ def _fault(item: dict[str, Any]) -> Fault:
     return Fault(item["sensor"], float(item["start"]), float(item.get("duration", math.inf)))
 
 
+def _roadside(items: list[dict[str, Any]], track: Track, src: str) -> list[RoadsideObject]:
+    """The placed roadside objects; an error names the first one that is not fully off the road."""
+    out = []
+    for i, item in enumerate(items):
+        ob = parse_roadside(item, track)
+        problem = roadside_problem(track, ob)
+        if problem:
+            raise _err(src, f"roadside[{i}]", f"{ob.describe()}: {problem}")
+        out.append(ob)
+    return out
+
+
 def parse_scenario(data: Any, src: str, base_dir: Path) -> Scenario:
     validate(data, SCENARIO_SCHEMA, src, CourseError)
     track_ref = data["track"]
@@ -357,8 +373,9 @@ def parse_scenario(data: Any, src: str, base_dir: Path) -> Scenario:
     robot = with_defaults(data.get("robot"), ROBOT_START_SCHEMA)
     obstacles = [_obstacle(item, track) for item in data.get("obstacles") or []]
     faults = [_fault(item) for item in data.get("faults") or []]
+    roadside = _roadside(data.get("roadside") or [], track, src)
     return Scenario(data.get("name", Path(src).stem), track, float(robot["s"]), robot["lane"],
-                    float(robot["offset"]), obstacles, src, faults)
+                    float(robot["offset"]), obstacles, src, faults, roadside)
 
 
 def load_scenario(name_or_path: str) -> Scenario:

@@ -12,7 +12,6 @@ import rosbag
 import rospy
 import tf2_ros
 from carolo_course.track import Scenario
-
 from posefinder.core import Params, PoseFinder
 from posefinder.geometry import Pose2D
 from posefinder.node import pose_of, road_input

@@ -7,13 +7,13 @@ from collections import deque
 from pathlib import Path
 
 import rospy
+from carolo_course.road_truth import Accumulator, MarkingTruth, Summary, evaluate_frame, format_summary
 from carolo_course.track import load_scenario
 from nav_msgs.msg import Odometry
-
-from carolo_msgs.msg import Road as RoadMsg
-from carolo_course.road_truth import Accumulator, MarkingTruth, Summary, evaluate_frame, format_summary
 from road_detection.odometry import OdometryBuffer
 from road_detection.ros_io import road_from_msg
+
+from carolo_msgs.msg import Road as RoadMsg
 
 
 class GroundTruthEvaluator:

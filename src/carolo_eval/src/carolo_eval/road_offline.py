@@ -8,11 +8,10 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from carolo_sim.oracle import OracleDriver
-
 from carolo_course.road_truth import Accumulator, FrameEval, MarkingTruth, evaluate_frame
-from road_detection.pipeline import RoadDetector
+from carolo_sim.oracle import OracleDriver
 from carolo_sim.synthetic import SyntheticCamera
+from road_detection.pipeline import RoadDetector
 
 
 @dataclass

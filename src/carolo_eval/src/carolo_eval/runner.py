@@ -22,9 +22,9 @@ from pathlib import Path
 import rosgraph
 import rospkg
 import rospy
-from carolo_testing.session import free_port
 from carolo_course.config import load_robot_config
 from carolo_course.track import CourseError, load_scenario
+from carolo_testing.session import free_port
 from std_msgs.msg import String
 
 from carolo_eval.feed import RUN_INFO, TRUTH, WINDOW

@@ -17,6 +17,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+from carolo_course.geometry import wrap_angle
 
 X, Y, YAW, VX, VY, VYAW, AX, AY = range(8)
 STATE_SIZE = 8
@@ -51,10 +52,6 @@ FORECAST_MAX_STEPS = 50
 
 # robot_localization clamps tiny measurement variances so S stays invertible.
 MIN_MEASUREMENT_VARIANCE = 1e-9
-
-
-def wrap_angle(angle: float) -> float:
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
 @dataclass

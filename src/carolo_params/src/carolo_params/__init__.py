@@ -38,7 +38,8 @@ def check_number(name: str, value: Any, low: float = -math.inf, high: float = ma
     number = float(value)
     allowed_inf = number == math.inf and high == math.inf
     if math.isnan(number) or (math.isinf(number) and not allowed_inf):
-        raise ParameterError(f"parameter '{name}' = {value} must be finite (allowed: {_range_text(low, high, strict_low)})")
+        allowed = _range_text(low, high, strict_low)
+        raise ParameterError(f"parameter '{name}' = {value} must be finite (allowed: {allowed})")
     if number < low or number > high or (strict_low and number <= low):
         raise ParameterError(f"parameter '{name}' = {value} is outside {_range_text(low, high, strict_low)}")
     return int(number) if integer else number
@@ -78,3 +79,20 @@ def number_list(get: Getter, name: str, default: list[float], length: int | None
     if length is not None and len(value) != length:
         raise ParameterError(f"parameter '{name}' must have {length} entries, got {len(value)}")
     return [check_number(f"{name}[{i}]", v, low, high) for i, v in enumerate(value)]
+
+
+def reconfigure_values(get: Getter, cfg: Any) -> dict[str, Any]:
+    """Every parameter of the generated dynamic_reconfigure module `cfg` read with its .cfg type,
+    default and range (dynamic_reconfigure would clamp an out-of-range start value silently)."""
+    values: dict[str, Any] = {}
+    for name, kind in cfg.type.items():
+        default, low, high = cfg.defaults[name], cfg.min[name], cfg.max[name]
+        if kind == "int":
+            values[name] = integer(get, name, default, low, high)
+        elif kind == "double":
+            values[name] = number(get, name, default, low, high)
+        elif kind == "bool":
+            values[name] = boolean(get, name, default)
+        else:
+            values[name] = string(get, name, default)
+    return values

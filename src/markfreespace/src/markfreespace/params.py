@@ -37,23 +37,6 @@ def read_settings(get: Getter) -> NodeSettings:
     )
 
 
-def cfg_values(get: Getter, cfg: Any) -> dict[str, Any]:
-    """Every parameter of the generated dynamic_reconfigure module `cfg` read with its .cfg type,
-    default and range (dynamic_reconfigure would clamp an out-of-range start value silently)."""
-    values: dict[str, Any] = {}
-    for name, kind in cfg.type.items():
-        default, low, high = cfg.defaults[name], cfg.min[name], cfg.max[name]
-        if kind == "int":
-            values[name] = carolo_params.integer(get, name, default, low, high)
-        elif kind == "double":
-            values[name] = carolo_params.number(get, name, default, low, high)
-        elif kind == "bool":
-            values[name] = carolo_params.boolean(get, name, default)
-        else:
-            values[name] = carolo_params.string(get, name, default)
-    return values
-
-
 def check_cost_order(params: core.Params) -> core.Params:
     """The dynamic cost layer drops discs whose cost grows outwards: MinCost must not exceed MaxCost."""
     if params.MinCost > params.MaxCost:
@@ -64,7 +47,7 @@ def check_cost_order(params: core.Params) -> core.Params:
 
 def cost_params(get: Getter, cfg: Any, sample_step: float) -> core.Params:
     """The algorithm's parameters from the .cfg parameters (start-up or a reconfigure request)."""
-    values = {name: float(value) for name, value in cfg_values(get, cfg).items()}
+    values = {name: float(value) for name, value in carolo_params.reconfigure_values(get, cfg).items()}
     return check_cost_order(core.Params(**values, sample_step=sample_step))
 
 

@@ -37,23 +37,6 @@ def read_settings(get: Getter) -> NodeSettings:
     )
 
 
-def cfg_values(get: Getter, cfg: Any) -> dict[str, Any]:
-    """Every parameter of the generated dynamic_reconfigure module `cfg` read with its .cfg type,
-    default and range (dynamic_reconfigure would clamp an out-of-range start value silently)."""
-    values: dict[str, Any] = {}
-    for name, kind in cfg.type.items():
-        default, low, high = cfg.defaults[name], cfg.min[name], cfg.max[name]
-        if kind == "int":
-            values[name] = carolo_params.integer(get, name, default, low, high)
-        elif kind == "double":
-            values[name] = carolo_params.number(get, name, default, low, high)
-        elif kind == "bool":
-            values[name] = carolo_params.boolean(get, name, default)
-        else:
-            values[name] = carolo_params.string(get, name, default)
-    return values
-
-
 def check_goal_distances(params: Params) -> Params:
     """The goal is never nearer than min_goal_dist and normally GoalDist ahead: a minimum above the
     nominal distance would silently be capped by the core."""
@@ -65,7 +48,7 @@ def check_goal_distances(params: Params) -> Params:
 
 def finder_params(get: Getter, cfg: Any) -> Params:
     """The core's parameters from the .cfg parameters (start-up or a reconfigure request)."""
-    return check_goal_distances(Params(**cfg_values(get, cfg)))
+    return check_goal_distances(Params(**carolo_params.reconfigure_values(get, cfg)))
 
 
 def startup(get: Getter, cfg: Any) -> tuple[NodeSettings, Params]:
