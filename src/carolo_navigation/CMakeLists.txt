@@ -5,8 +5,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CATKIN_DEPS roscpp actionlib move_base_msgs geometry_msgs std_srvs tf2 tf2_ros tf2_geometry_msgs
-  carolo_params carolo_costmap carolo_nav_core carolo_global_planner carolo_teb_planner)
+set(CATKIN_DEPS actionlib carolo_costmap carolo_global_planner carolo_nav_core carolo_params carolo_teb_planner
+  geometry_msgs move_base_msgs roscpp std_srvs tf2 tf2_geometry_msgs tf2_ros)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(pluginlib REQUIRED)
 find_package(Eigen3 REQUIRED)
@@ -16,7 +16,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 # The navigator's state machine, free of ROS (no catkin libraries linked).
 add_library(carolo_navigator src/navigator.cpp)
 
-add_executable(move_base src/move_base_node.cpp src/move_base.cpp src/recovery_behaviors.cpp)
+add_executable(move_base src/move_base.cpp src/move_base_node.cpp src/recovery_behaviors.cpp)
 target_link_libraries(move_base carolo_navigator ${catkin_LIBRARIES} pluginlib::pluginlib)
 add_dependencies(move_base ${catkin_EXPORTED_TARGETS})
 

@@ -15,23 +15,32 @@
 namespace {
 using carolo_costmap::bench_support::boxSides;
 using carolo_costmap::bench_support::DriveScenario;
-using carolo_costmap::bench_support::Segment;
 
-// A hall: walls beside the road and two boxes on it.
-std::vector<Segment> hall() {
-  std::vector<Segment> world = {{-20, -2.5, 20, -2.5}, {-20, 2.5, 20, 2.5}};
-  for (const auto& side : boxSides(1.5, -0.6, 1.9, -0.2)) world.push_back(side);
-  for (const auto& side : boxSides(3.2, 0.3, 3.6, 0.7)) world.push_back(side);
-  return world;
+// A hall with walls beside the road and two boxes on it; right, middle (dashed) and left lines, slightly
+// bent and noisy; the robot weaves slightly.
+DriveScenario hallScenario() {
+  DriveScenario scenario;
+  scenario.scanner.frame = "laser";
+  scenario.scanner.mount_x = 0.12;
+  scenario.scanner.mount_z = 0.18;
+  scenario.scanner.range_min = 0.02f;
+  scenario.scanner.range_max = 5.6f;
+  scenario.world = {{-20, -2.5, 20, -2.5}, {-20, 2.5, 20, 2.5}};
+  for (const auto& side : boxSides(1.5, -0.6, 1.9, -0.2)) scenario.world.push_back(side);
+  for (const auto& side : boxSides(3.2, 0.3, 3.6, 0.7)) scenario.world.push_back(side);
+  scenario.road.line_offsets = {-0.2, 0.2, 0.6};
+  scenario.road.wave_amplitude = 0.05;
+  scenario.road.jitter = 0.01;
+  scenario.weave_amplitude = 0.3;
+  scenario.yaw_amplitude = 0.15;
+  return scenario;
 }
 
 void runConfiguration(const char* label, double inflation_radius, int iterations) {
   ros::Time::setNow(ros::Time(1000.0));
   tf2_ros::Buffer tf(ros::Duration(30.0));
   carolo_costmap::test_support::ObstacleInflationStack stack({180, 180, 0.05, -4.5, -4.5}, inflation_radius, 10.0, &tf);
-  // Right, middle (dashed) and left lines, slightly bent and noisy; the robot weaves slightly.
-  const DriveScenario scenario{{"laser", 0.12, 0.18, 0.02f, 5.6f}, hall(), {{-0.2, 0.2, 0.6}, 0.05, 0.01}, 0.3, 0.15};
-  const auto result = carolo_costmap::bench_support::driveAlongRoad(stack, tf, scenario, iterations, 42);
+  const auto result = carolo_costmap::bench_support::driveAlongRoad(stack, tf, hallScenario(), iterations, 42);
   std::printf("{\"config\": \"%s\", \"inflation_radius\": %.3f, \"iterations\": %d, %s}\n", label, inflation_radius,
               iterations, carolo_costmap::bench_support::driveResultJson(result).c_str());
   std::fflush(stdout);

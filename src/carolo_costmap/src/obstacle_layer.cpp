@@ -32,6 +32,18 @@ double readSearchedRange(const ros::NodeHandle& source_node, const std::string& 
   return carolo_params::readInRange(source_node, full_name, default_value, 0.0);
 }
 
+// Appends the buffers' observations and then the static ones; false if a buffer is not current.
+bool collectObservations(const std::vector<std::shared_ptr<ObservationBuffer> >& buffers,
+                         const std::vector<Observation>& static_observations, std::vector<Observation>& observations) {
+  bool current = true;
+  for (const auto& buffer : buffers) {
+    buffer->getObservations(observations);
+    current = buffer->isCurrent() && current;
+  }
+  observations.insert(observations.end(), static_observations.begin(), static_observations.end());
+  return current;
+}
+
 std::vector<std::string> splitSources(const std::string& sources) {
   std::istringstream ss(sources);
   std::vector<std::string> names;
@@ -177,25 +189,11 @@ void ObstacleLayer::pointCloudCallback(const sensor_msgs::PointCloudConstPtr& me
 }
 
 bool ObstacleLayer::getMarkingObservations(std::vector<Observation>& marking_observations) const {
-  bool current = true;
-  for (const auto& buffer : marking_buffers_) {
-    buffer->getObservations(marking_observations);
-    current = buffer->isCurrent() && current;
-  }
-  marking_observations.insert(marking_observations.end(), static_marking_observations_.begin(),
-                              static_marking_observations_.end());
-  return current;
+  return collectObservations(marking_buffers_, static_marking_observations_, marking_observations);
 }
 
 bool ObstacleLayer::getClearingObservations(std::vector<Observation>& clearing_observations) const {
-  bool current = true;
-  for (const auto& buffer : clearing_buffers_) {
-    buffer->getObservations(clearing_observations);
-    current = buffer->isCurrent() && current;
-  }
-  clearing_observations.insert(clearing_observations.end(), static_clearing_observations_.begin(),
-                               static_clearing_observations_.end());
-  return current;
+  return collectObservations(clearing_buffers_, static_clearing_observations_, clearing_observations);
 }
 
 void ObstacleLayer::updateBounds(double robot_x, double robot_y, double robot_yaw, double* min_x, double* min_y,

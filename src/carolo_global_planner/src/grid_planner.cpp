@@ -6,7 +6,7 @@
 #include <queue>
 #include <utility>
 
-#include <carolo_params/params.h>
+#include <carolo_params/check.h>
 
 namespace carolo_global_planner {
 

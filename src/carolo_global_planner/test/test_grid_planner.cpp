@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include <carolo_params/params.h>
+#include <carolo_params/check.h>
 
 #include "carolo_global_planner/grid_planner.h"
 #include "carolo_global_planner/read_planner_params.h"

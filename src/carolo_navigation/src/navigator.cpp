@@ -72,8 +72,11 @@ void Navigator::halt() {
 }
 
 void Navigator::startPlanning() {
+  // A new goal is planned at once (takePlanRequest compares goal ids); otherwise, e.g. after a
+  // recovery, planning keeps its planner_frequency schedule, which gives the cleared costmaps time to
+  // fill again: planning at once into an empty costmap lets the robot drive off into the obstacles
+  // that had blocked it, and the recoveries never end.
   run_planner_ = true;
-  next_plan_time_ = -std::numeric_limits<double>::infinity();
 }
 
 void Navigator::finish(GoalResult result, bool report_when_stopped) {

@@ -38,15 +38,19 @@ class BadParameterTest(unittest.TestCase):
     def test_each_bad_parameter_stops_the_node_naming_it(self) -> None:
         binaries = find_node("carolo_navigation", "move_base")
         self.assertTrue(binaries, "move_base binary not found")
+        problems = []
         for node, name, value, expected in CASES:
-            with self.subTest(parameter=name, value=value):
-                rospy.set_param(f"/{node}/{name}", value)
-                run = subprocess.run([binaries[0], f"__name:={node}"], capture_output=True, text=True,
-                                     timeout=START_TIMEOUT, check=False)
-                output = run.stdout + run.stderr
-                self.assertEqual(run.returncode, 1, f"{name} = {value!r}: exit status {run.returncode}\n{output}")
-                for text in expected:
-                    self.assertIn(text, output, f"{name} = {value!r}: the error does not say {text!r}")
+            rospy.set_param(f"/{node}/{name}", value)
+            run = subprocess.run([binaries[0], f"__name:={node}"], capture_output=True, text=True,
+                                 timeout=START_TIMEOUT, check=False)
+            output = run.stdout + run.stderr
+            fatal = [line for line in output.splitlines() if "FATAL" in line]
+            print(f"{name} = {value!r}: exit status {run.returncode}, {fatal}", flush=True)
+            if run.returncode != 1:
+                problems.append(f"{name} = {value!r}: exit status {run.returncode}")
+            missing = [text for text in expected if text not in output]
+            problems += [f"{name} = {value!r}: the error does not say {text!r}" for text in missing]
+        self.assertEqual(problems, [])
 
     def test_default_parameters_pass_the_check(self) -> None:
         # The control case: with every parameter unset (the documented defaults) the node gets past the

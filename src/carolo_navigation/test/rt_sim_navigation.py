@@ -1,10 +1,14 @@
 #!/usr/bin/env python3
-"""The navigator drives the simulated robot along the right lane and around a right-lane obstacle.
+"""The navigator in the simulator, two modes (the rostest's `~mode`), each its own test class.
 
-Goals come from ground truth (no road detection yet): every 0.5 s the right-lane centre
-`goal_ahead` metres further along the course, sent in base_footprint (the navigator transforms it
-into odom). Judged on ground truth: progress to `target_s`, no contact with any obstacle, the right
+lane (sim_navigation.test, LaneAndObstacleTest): the robot drives along the right lane and around a
+right-lane obstacle. Goals come from ground truth (no road detection yet): every 0.5 s the right-lane
+centre `goal_ahead` metres further along the course, sent in base_footprint (the navigator transforms
+it into odom). Judged on ground truth: progress to `target_s`, no contact with any obstacle, the right
 lane kept away from obstacles and regained after them, and a stop after the goal is cancelled.
+
+unreachable (sim_unreachable_goal.test, UnreachableGoalTest): while driving, a goal beyond the rolling
+window and default_tolerance must end aborted, with a stop within the braking distance.
 """
 from __future__ import annotations
 
@@ -41,8 +45,10 @@ AVOID_AFTER = 3.5
 # (carolo_eval closed_loop_*.test).
 
 
-class SimNavigationTest(unittest.TestCase):
-    def setUp(self) -> None:
+class SimWorld:
+    """What both modes share: ground truth, contacts, the road-border stand-in and goals from truth."""
+
+    def __init__(self) -> None:
         self.scenario = load_scenario(rospy.get_param("~scenario", "obstacles_right"))
         self.track = self.scenario.track
         self.lock = threading.Lock()
@@ -97,13 +103,32 @@ class SimNavigationTest(unittest.TestCase):
         goal.target_pose.pose.orientation.w = math.cos(rel / 2)
         return goal, float(s[0]), float(off[0])
 
+    def latest_truth(self) -> Odometry | None:
+        with self.lock:
+            return self.truth
+
+    def contact_names(self) -> list[str]:
+        with self.lock:
+            return sorted(set(self.contacts))
+
+
+def connect_move_base(test: unittest.TestCase) -> actionlib.SimpleActionClient:
+    client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
+    test.assertTrue(client.wait_for_server(rospy.Duration(60.0)), "move_base action server did not come up")
+    return client
+
+
+class LaneAndObstacleTest(unittest.TestCase):
+    """mode lane: the right lane kept, the obstacle passed without contact, a stop after the cancel."""
+
     def test_right_lane_and_obstacle(self) -> None:
+        world = SimWorld()
+        track = world.track
         target_s = rospy.get_param("~target_s", 10.0)
         ahead = rospy.get_param("~goal_ahead", 3.0)
-        client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
-        self.assertTrue(client.wait_for_server(rospy.Duration(60.0)), "move_base action server did not come up")
-        lane_limit = (self.track.lane_width - ROBOT_WIDTH) / 2
-        right = self.track.lane_offset("right")
+        client = connect_move_base(self)
+        lane_limit = (track.lane_width - ROBOT_WIDTH) / 2
+        right = track.lane_offset("right")
         worst_lane, worst_at = 0.0, 0.0
         s0 = None
         progress = 0.0
@@ -112,37 +137,34 @@ class SimNavigationTest(unittest.TestCase):
         deadline = time.monotonic() + 200.0
         while not rospy.is_shutdown():
             self.assertLess(time.monotonic(), deadline, f"target not reached: {progress:.2f} m of {target_s} m")
-            with self.lock:
-                truth = self.truth
+            truth = world.latest_truth()
             if truth is None:
                 time.sleep(0.05)
                 continue
-            goal, s, off = self.goal_from_truth(truth, ahead)
+            goal, s, off = world.goal_from_truth(truth, ahead)
             s0 = s if s0 is None else s0
             # Signed progress along the closed course (the start may sit just before the wrap point).
-            length = self.track.length
+            length = track.length
             progress = (s - s0 + length / 2) % length - length / 2
-            if not self.near_obstacle(s) and self.on_straight(s) and abs(off - right) > worst_lane:
+            if not world.near_obstacle(s) and world.on_straight(s) and abs(off - right) > worst_lane:
                 worst_lane, worst_at = abs(off - right), s
             trace.append((s, off - right))
             if progress >= target_s:
                 break
-            self.publish_borders(truth, s)
+            world.publish_borders(truth, s)
             client.send_goal(goal)
-            rospy.sleep(0.5)
+            rospy.sleep(0.5)  # the goal rate (the PoseFinder's), not a wait for a condition
         client.cancel_all_goals()
         # After the cancel the navigator brakes to standstill.
         stop_deadline = time.monotonic() + 15.0
         speed = math.inf
         while time.monotonic() < stop_deadline:
-            with self.lock:
-                tw = self.truth.twist.twist
+            tw = world.latest_truth().twist.twist
             speed = math.hypot(tw.linear.x, tw.linear.y)
             if speed < 0.02:
                 break
             time.sleep(0.1)
-        with self.lock:
-            contacts = sorted(set(self.contacts))
+        contacts = world.contact_names()
         elapsed = time.monotonic() - started
         print(f"sim_navigation: {progress:.1f} m in {elapsed:.0f} s, worst right-lane offset error away from "
               f"obstacles {worst_lane:.3f} m at s = {worst_at:.1f}, contacts {contacts}, final speed {speed:.3f}",
@@ -154,41 +176,37 @@ class SimNavigationTest(unittest.TestCase):
         self.assertLess(speed, 0.02, "the robot did not stop after the goal was cancelled")
 
 
-class SimUnreachableGoalTest(SimNavigationTest):
-    """A goal the planner cannot reach (beyond the rolling window and default_tolerance) while driving:
-    the navigator must brake at once within the acceleration limits and end with the goal aborted."""
-
-    def test_right_lane_and_obstacle(self) -> None:  # the lane test runs in sim_navigation.test
-        pass
+class UnreachableGoalTest(unittest.TestCase):
+    """mode unreachable: a goal the planner cannot reach (beyond the rolling window and default_tolerance)
+    while driving: the navigator must brake at once within the acceleration limits and end with the goal
+    aborted."""
 
     def test_unreachable_goal_ends_in_a_stop(self) -> None:
-        client = actionlib.SimpleActionClient("move_base", MoveBaseAction)
-        self.assertTrue(client.wait_for_server(rospy.Duration(60.0)), "move_base action server did not come up")
+        world = SimWorld()
+        client = connect_move_base(self)
         deadline = time.monotonic() + 120.0
         while True:
             self.assertLess(time.monotonic(), deadline, "the robot never got up to speed")
-            with self.lock:
-                truth = self.truth
+            truth = world.latest_truth()
             if truth is None:
                 time.sleep(0.05)
                 continue
-            goal, s, _ = self.goal_from_truth(truth, 2.0)
-            self.publish_borders(truth, s)
+            goal, s, _ = world.goal_from_truth(truth, 2.0)
+            world.publish_borders(truth, s)
             speed = math.hypot(truth.twist.twist.linear.x, truth.twist.twist.linear.y)
             if speed > 0.3:
                 break
             client.send_goal(goal)
-            rospy.sleep(0.5)
+            rospy.sleep(0.5)  # the goal rate, not a wait for a condition
         start = truth.pose.pose.position
-        bad, _, _ = self.goal_from_truth(truth, 12.0)  # 12 m ahead: outside the 9 x 9 m window
+        bad, _, _ = world.goal_from_truth(truth, 12.0)  # 12 m ahead: outside the 9 x 9 m window
         client.send_goal(bad)
         self.assertTrue(client.wait_for_result(rospy.Duration(60.0)), "no result for the unreachable goal")
         state = client.get_state()
         stop_deadline = time.monotonic() + 10.0
         while time.monotonic() < stop_deadline:
-            with self.lock:
-                tw = self.truth.twist.twist
-                pos = self.truth.pose.pose.position
+            now = world.latest_truth()
+            tw, pos = now.twist.twist, now.pose.pose.position
             if math.hypot(tw.linear.x, tw.linear.y) < 0.02:
                 break
             time.sleep(0.1)
@@ -202,7 +220,11 @@ class SimUnreachableGoalTest(SimNavigationTest):
         self.assertLess(math.hypot(tw.linear.x, tw.linear.y), 0.02, "the robot did not stop")
 
 
+MODES: dict[str, type[unittest.TestCase]] = {"lane": LaneAndObstacleTest, "unreachable": UnreachableGoalTest}
+
 if __name__ == "__main__":
     rospy.init_node("rt_sim_navigation")
-    test_case = SimUnreachableGoalTest if rospy.get_param("~mode", "lane") == "unreachable" else SimNavigationTest
-    rostest.rosrun("carolo_navigation", "sim_navigation", test_case)
+    mode = rospy.get_param("~mode", "lane")
+    if mode not in MODES:
+        raise SystemExit(f"rt_sim_navigation: ~mode must be one of {sorted(MODES)}, got {mode!r}")
+    rostest.rosrun("carolo_navigation", f"sim_navigation_{mode}", MODES[mode])

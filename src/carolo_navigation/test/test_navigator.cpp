@@ -171,6 +171,24 @@ TEST_F(NavigatorTest, PlannerPatienceExpiresThenRecoveriesInOrderThenAbort) {
   EXPECT_FALSE(navigator.active());
 }
 
+TEST_F(NavigatorTest, AfterARecoveryPlanningKeepsThePlannerSchedule) {
+  goal = navigator.newGoal(0.0, false);
+  for (double t : {0.0, 0.5, 1.0}) {  // 2 Hz, all failing
+    ASSERT_EQ(navigator.takePlanRequest(t), goal) << t;
+    navigator.onPlanResult(t, goal, false);
+  }
+  int k = 1;
+  std::optional<std::size_t> recovery;
+  for (; k <= 6 && !recovery; ++k) recovery = navigator.cycle(at(k), true).recovery;
+  ASSERT_TRUE(recovery);
+  EXPECT_EQ(k - 1, 6);  // 1.2 s > planner_patience 1.0 s
+  navigator.recoveryDone(1.25);
+  // The next slot after the request at 1.0 s is 1.5 s: the cleared costmaps fill in between.
+  EXPECT_FALSE(navigator.takePlanRequest(1.25));
+  EXPECT_NEAR(navigator.secondsUntilPlanDue(1.25), 0.25, kTol);
+  EXPECT_EQ(navigator.takePlanRequest(1.5), goal);
+}
+
 TEST_F(NavigatorTest, WithoutRecoveryBehavioursThePlannerPatienceAbortsAtOnce) {
   NavigatorConfig config = testConfig();
   config.recovery_behavior_enabled = false;
@@ -261,6 +279,40 @@ TEST_F(NavigatorTest, StaleCostmapsBrakeWithinTheLimitsKeepTheGoalAndResumeWhenC
   EXPECT_EQ(out.kind, CommandKind::kVelocity);
   EXPECT_NEAR(out.command.v, 0.1, kTol);
   EXPECT_NEAR(out.command.omega, 0.05, kTol);
+}
+
+TEST_F(NavigatorTest, ABlindSpellDoesNotCountTowardsThePatience) {
+  int k = driveAt(0.2);
+  navigator.cycle(at(k++), true);                      // the last valid command: cycle 3 (0.6 s)
+  for (; k <= 20; ++k) navigator.cycle(at(k), false);  // blind until cycle 20 (4.0 s)
+  // Current again, but the controller has no command: controller_patience (1.9 s) counts from the
+  // last blind cycle, so it expires at cycle 30 (6.0 s), not at once.
+  controller.has_command = false;
+  int exceeded_at = -1;
+  for (; k <= 40 && exceeded_at < 0; ++k)
+    if (hasNote(navigator.cycle(at(k), true), NavigatorEvent::kControllerPatienceExceeded)) exceeded_at = k;
+  EXPECT_EQ(exceeded_at, 30);
+}
+
+TEST_F(NavigatorTest, RecoveriesRunOnlyAtStandstill) {
+  NavigatorConfig config = testConfig();
+  config.planner_patience = 0.3;
+  Navigator nav(config, controller);
+  controller.wanted = {0.3, 0.0};
+  const auto id = nav.newGoal(at(0), false);
+  nav.takePlanRequest(at(0));
+  nav.onPlanResult(at(0), id, true);
+  for (int k = 1; k <= 3; ++k) nav.cycle(at(k), true);  // 0.1, 0.2, 0.3 m/s
+  ASSERT_NEAR(nav.lastCommand().v, 0.3, kTol);
+  // The planner fails at 0.8 s: the patience (0.3 s since the plan at 0 s) is over at once, but the
+  // recovery waits for standstill: braking 0.2, 0.1, then 0 with the recovery.
+  nav.onPlanResult(at(4), id, false);
+  const std::vector<double> expected{0.2, 0.1, 0.0};
+  for (int i = 0; i < 3; ++i) {
+    const CycleOutput out = nav.cycle(at(4 + i), true);
+    EXPECT_NEAR(out.command.v, expected[i], kTol) << "cycle " << 4 + i;
+    EXPECT_EQ(out.recovery.has_value(), i == 2) << "cycle " << 4 + i;
+  }
 }
 
 TEST_F(NavigatorTest, PreemptionBrakesToStandstillThenReportsPreempted) {

@@ -95,9 +95,11 @@ cv::Matx44d invertRigid(const cv::Matx44d& T) {
   return inv;
 }
 
-CameraRenderer::CameraRenderer(const PinholeModel& camera, GroundTexture texture, std::vector<Box> boxes,
-                               const RendererOptions& options)
-    : camera_(camera), texture_(std::move(texture)), boxes_(std::move(boxes)), options_(options), rng_(options.seed) {
+CameraRenderer::CameraRenderer(const PinholeModel& camera, GroundTexture texture, std::vector<Box> obstacles,
+                               const RendererOptions& options, std::vector<Box> roadside)
+    : camera_(camera), texture_(std::move(texture)), options_(options), rng_(options.seed) {
+  for (const Box& box : obstacles) boxes_.push_back({box, options_.obstacle_rgb});
+  for (const Box& box : roadside) boxes_.push_back({box, options_.roadside_rgb});
   if (camera_.width <= 0 || camera_.height <= 0) throw std::invalid_argument("camera: width and height must be > 0");
   if (!(camera_.hfov > 0.0 && camera_.hfov < M_PI)) throw std::invalid_argument("camera: hfov must be in (0, pi)");
   if (texture_.image.empty() || texture_.image.type() != CV_8UC1)
@@ -140,9 +142,16 @@ void CameraRenderer::render(const cv::Matx44d& T_world_cam, const cv::Matx44d* T
   cv::cvtColor(gray_, rgb, cv::COLOR_GRAY2RGB);
   if (T_world_base != nullptr && options_.body_radius > 0.0) drawBody(rgb, T_cam_world, *T_world_base);
   const cv::Vec3d cam_pos(T_world_cam(0, 3), T_world_cam(1, 3), T_world_cam(2, 3));
-  for (const Box& box : boxes_) {
-    if (mayBeVisible(T_cam_world, box)) drawBox(rgb, T_cam_world, cam_pos, box);
+  // the farthest box first: without a depth buffer, nearer boxes (the blocks of a wall along a
+  // curve) must paint over farther ones
+  std::vector<std::pair<double, std::size_t>> visible;
+  for (std::size_t k = 0; k < boxes_.size(); ++k) {
+    const Box& box = boxes_[k].box;
+    if (mayBeVisible(T_cam_world, box))
+      visible.emplace_back(cv::norm(cv::Vec3d(box.x, box.y, box.height / 2) - cam_pos), k);
   }
+  std::stable_sort(visible.begin(), visible.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [distance, k] : visible) drawBox(rgb, T_cam_world, cam_pos, boxes_[k].box, boxes_[k].rgb);
   addNoise(rgb);
 }
 
@@ -188,8 +197,8 @@ bool CameraRenderer::mayBeVisible(const cv::Matx44d& T_cam_world, const Box& box
   return centre[2] > -radius && cv::norm(centre) < options_.max_view_distance + radius;
 }
 
-void CameraRenderer::drawBox(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const cv::Vec3d& cam_pos,
-                             const Box& box) const {
+void CameraRenderer::drawBox(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const cv::Vec3d& cam_pos, const Box& box,
+                             const cv::Vec3b& rgb_colour) const {
   const double c = std::cos(box.yaw), s = std::sin(box.yaw);
   const double hl = box.length / 2, hw = box.width / 2;
   const double local[4][2] = {{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}};
@@ -222,7 +231,7 @@ void CameraRenderer::drawBox(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const
   for (const Visible& v : visible) {
     cv::Scalar color;
     for (int ch = 0; ch < 3; ++ch) {
-      color[ch] = static_cast<int>(std::clamp(static_cast<double>(options_.obstacle_rgb[ch]) * v.shade, 0.0, 255.0));
+      color[ch] = static_cast<int>(std::clamp(static_cast<double>(rgb_colour[ch]) * v.shade, 0.0, 255.0));
     }
     fillWorldPolygon(rgb, T_cam_world, faces[v.face], color);
   }

@@ -147,10 +147,11 @@ class CameraNode {
     options.body_radius = scene.num("body_radius");
     options.body_height = scene.num("body_height");
     options.max_view_distance = scene.num("max_view_distance");
-    std::vector<carolo_sim::Box> boxes;
-    for (const auto& b : scene.rows("obstacles", 6)) boxes.push_back({b[0], b[1], b[2], b[3], b[4], b[5]});
+    std::vector<carolo_sim::Box> obstacles, roadside;
+    for (const auto& b : scene.rows("obstacles", 6)) obstacles.push_back({b[0], b[1], b[2], b[3], b[4], b[5]});
+    for (const auto& b : scene.rows("roadside", 6)) roadside.push_back({b[0], b[1], b[2], b[3], b[4], b[5]});
     try {
-      return carolo_sim::CameraRenderer(cam, std::move(texture), std::move(boxes), options);
+      return carolo_sim::CameraRenderer(cam, std::move(texture), std::move(obstacles), options, std::move(roadside));
     } catch (const std::invalid_argument& e) {
       throw SceneError(scene.name() + ": " + e.what());
     }

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 from carolo_course.config import RobotConfig, load_robot_config
+from carolo_course.track import Scenario, parse_scenario
 
 WS = Path(__file__).resolve().parents[3]
 ROBOT_CONFIG = WS / "src" / "carolo_description" / "config" / "arlobot.yaml"
@@ -23,3 +24,16 @@ def urdf() -> str:
 @pytest.fixture()
 def cfg() -> RobotConfig:
     return load_robot_config(ROBOT_CONFIG)
+
+
+# a box left of the first straight (y = 0, heading +x) with its near face 0.5 m beyond the road edge, a
+# wall 0.15 m right of the straight after the wide curve, a post on the straight after the hairpin
+ROADSIDE = [{"s": 5.0, "side": "left", "kind": "box", "distance": 0.5, "length": 0.6, "width": 0.4, "height": 0.4},
+            {"s": 21.0, "side": "right", "kind": "wall", "distance": 0.15, "length": 2.0},
+            {"s": 30.0, "side": "left", "kind": "post", "distance": 0.3}]
+
+
+@pytest.fixture()
+def roadside_scenario() -> Scenario:
+    """The default course with the roadside objects of ROADSIDE."""
+    return parse_scenario({"track": "default", "roadside": ROADSIDE}, "roadside_test", Path("."))

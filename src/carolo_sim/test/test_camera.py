@@ -213,3 +213,43 @@ def test_camera_scene_falls_back_to_the_temp_dir_when_ros_home_is_not_writable(
     monkeypatch.setattr(tempfile, "gettempdir", lambda: str(tmp_path / "tmp"))
     scene = camera_scene(load_scenario("default"), cfg, seed=0)
     assert scene["texture"].startswith(str(tmp_path / "tmp" / "carolo_sim"))
+
+
+def project(K: np.ndarray, T_cam_world: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    pc = pts @ T_cam_world[:3, :3].T + T_cam_world[:3, 3]
+    assert (pc[:, 2] > 0.1).all()
+    return (pc[:, :2] / pc[:, 2:3]) * K[0, 0] + K[:2, 2]
+
+
+def test_the_camera_draws_a_roadside_box_where_the_pinhole_projection_puts_it(
+        cfg: RobotConfig, tmp_path: Path, roadside_scenario: Scenario) -> None:
+    """From the scene parameter, as the camera nodes draw it: the pixels in roadside colours are the
+    projected silhouette of the box (the convex hull of its 8 projected corners), up to 1.5 px at the
+    outline. The intrinsics come from the config, not from the renderer."""
+    sc = roadside_scenario
+    cfg.camera.noise_sigma = 0.0
+    scene = camera_scene(sc, cfg, seed=0, cache_dir=tmp_path)
+    assert len(scene["roadside"]) == sum(len(ob.blocks) for ob in sc.roadside)
+    ren, obstacles, _ = renderer_from_scene(scene)
+    T_wb = np.eye(4)
+    T_wb[:3, :3] = cv2.Rodrigues(np.array([0.0, 0.0, 0.5]))[0]  # in the right lane at s = 3, turned left
+    T_wb[:3, 3] = (3.0, -0.45, 0.0)
+    T_wc = T_wb @ camera_in_base(cfg)
+    img = ren.render(T_wc, T_wb, obstacles)
+    c = cfg.camera
+    f = (c.width / 2) / math.tan(c.hfov / 2)
+    K = np.array([[f, 0, (c.width - 1) / 2], [0, f, (c.height - 1) / 2], [0, 0, 1]])
+    (b,) = sc.roadside[0].blocks
+    corners = np.vstack([np.column_stack([b.corners(), np.full(4, z)]) for z in (0.0, b.height)])
+    hull = cv2.convexHull(project(K, np.linalg.inv(T_wc), corners).astype(np.float32))
+    shades = [np.floor(np.array(ROADSIDE_RGB) * (0.6 + 0.1 * k)) for k in range(1, 5)]  # the renderer's shades
+    drawn = np.any([np.all(img == s, axis=2) for s in shades], axis=0)
+    u0, v0, du, dv = cv2.boundingRect(hull)
+    near = np.zeros_like(drawn)
+    near[max(v0 - 3, 0):v0 + dv + 3, max(u0 - 3, 0):u0 + du + 3] = True
+    assert not drawn[~near].any()  # nothing else in roadside colours: the wall and the post are out of view
+    vv, uu = np.nonzero(near)
+    inside = np.array([cv2.pointPolygonTest(hull, (float(u), float(v)), True) for u, v in zip(uu, vv, strict=True)])
+    assert (inside > 1.5).sum() > 500  # the box is well in view
+    assert drawn[vv, uu][inside > 1.5].all()
+    assert not drawn[vv, uu][inside < -1.5].any()

@@ -166,6 +166,59 @@ TEST(CameraRenderer, BoxHidesTheStripeBehindIt) {
   }
 }
 
+// Which box a pixel's ray meets first: -1 none, 0 the first, 1 the second.
+int nearestBox(const PinholeModel& cam, const cv::Matx44d& T_wc, const Box& a, const Box& b, double u, double v) {
+  const Ray ray = pixelRay(cam, T_wc, u, v);
+  const std::optional<double> ta = hitBox(ray, a), tb = hitBox(ray, b);
+  if (!ta && !tb) return -1;
+  return (ta && (!tb || *ta <= *tb)) ? 0 : 1;
+}
+
+// Whether a pixel shows one of the shades (top 1.0, sides 0.7 to 1.0) the renderer gives `rgb`.
+bool shadeOf(const cv::Vec3b& px, const cv::Vec3b& rgb) {
+  for (int k = 1; k <= 4; ++k) {  // the renderer's own expression, so that the truncation agrees
+    const double shade = 0.6 + 0.1 * k;
+    bool same = true;
+    for (int ch = 0; ch < 3; ++ch) same = same && px[ch] == static_cast<int>(rgb[ch] * shade);
+    if (same) return true;
+  }
+  return false;
+}
+
+TEST(CameraRenderer, TheNearerBoxPaintsOverTheFartherWhicheverListItIsIn) {
+  // a low box in front of a taller one, both straight ahead: the far one shows above and beside
+  const PinholeModel cam = arloCamera();
+  const Box near_box{1.6, 0.0, 0.0, 0.4, 0.3, 0.3}, far_box{2.4, 0.15, 0.0, 0.4, 0.5, 0.6};
+  const RendererOptions options;
+  const cv::Matx44d T_wc = cameraPose(0.0, 0.0, 0.0, 0.6, 1.0);
+  // the roadside blocks follow the obstacles in the renderer's list: the far roadside box would
+  // cover the near obstacle if the boxes were drawn in list order
+  for (const bool near_is_obstacle : {true, false}) {
+    const Box& obstacle = near_is_obstacle ? near_box : far_box;
+    const Box& roadside = near_is_obstacle ? far_box : near_box;
+    CameraRenderer renderer(cam, texture(), {obstacle}, options, {roadside});
+    cv::Mat img;
+    renderer.render(T_wc, nullptr, img);
+    int wrong = 0, obstacle_px = 0, roadside_px = 0;
+    for (int v = 1; v < cam.height - 1; v += 2) {
+      for (int u = 1; u < cam.width - 1; u += 2) {
+        const int k = nearestBox(cam, T_wc, obstacle, roadside, u, v);
+        bool interior = k >= 0;
+        for (auto [du, dv] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+          interior = interior && nearestBox(cam, T_wc, obstacle, roadside, u + du, v + dv) == k;
+        }
+        if (!interior) continue;
+        const cv::Vec3b px = img.at<cv::Vec3b>(v, u);
+        (k == 0 ? obstacle_px : roadside_px) += 1;
+        if (!shadeOf(px, k == 0 ? options.obstacle_rgb : options.roadside_rgb)) ++wrong;
+      }
+    }
+    EXPECT_EQ(wrong, 0) << "near box an obstacle: " << near_is_obstacle;
+    EXPECT_GT(obstacle_px, 200);
+    EXPECT_GT(roadside_px, 200);
+  }
+}
+
 TEST(CameraRenderer, BoxCloserThanTheNearPlaneIsClippedNotWrapped) {
   // the camera above the box's edge: part of the box is behind the camera
   const PinholeModel cam = arloCamera();

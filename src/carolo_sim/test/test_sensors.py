@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 from carolo_course.config import RobotConfig
-from carolo_course.track import load_scenario
+from carolo_course.track import Scenario, load_scenario
 from carolo_sim.lidar import LidarModel
 from carolo_sim.world import Box, SimWorld
 
@@ -169,5 +169,67 @@ def test_imu_reads_gravity_at_rest(cfg: RobotConfig, urdf: str) -> None:
         _, gyro, accel = w.imu()
         assert accel[2] == pytest.approx(9.81, abs=0.1)
         assert np.abs(accel[:2]).max() < 0.1 and np.abs(gyro).max() < 0.05
+    finally:
+        w.close()
+
+
+def quiet_lidar(cfg: RobotConfig) -> RobotConfig:
+    return dataclasses.replace(cfg, lidar=dataclasses.replace(cfg.lidar, noise_sigma=0.0, edge_probability=0.0))
+
+
+def test_the_scenarios_static_bodies_are_named_obstacles_and_roadside_objects(cfg: RobotConfig, urdf: str,
+        roadside_scenario: Scenario) -> None:
+    sc = roadside_scenario
+    w = SimWorld(sc, cfg, urdf, start_pose=(0.0, 0.0, 0.0))
+    try:
+        names = [b.name for b in w.boxes]
+        assert names.count("roadside_0") == 1 and names.count("roadside_2") == 1
+        assert names.count("roadside_1") == len(sc.roadside[1].blocks) == 10  # the wall's 0.2 m pieces
+        assert sorted(set(w.box_ids.values())) == ["roadside_0", "roadside_1", "roadside_2"]
+    finally:
+        w.close()
+
+
+def test_the_lidar_facing_a_roadside_box_returns_the_analytic_range(cfg: RobotConfig, urdf: str,
+        roadside_scenario: Scenario) -> None:
+    """The robot on the centre line at s = 5 facing left (+y): the ray straight ahead meets the box's
+    near face at y = edge + 0.5; the whole scan matches a 2-D slab-method reference of every block."""
+    sc = roadside_scenario
+    edge = sc.track.lane_width + sc.track.marking_width / 2  # the outer marking's outer edge
+    w = SimWorld(sc, quiet_lidar(cfg), urdf, start_pose=(5.0, 0.0, math.pi / 2))
+    try:
+        settle(w)
+        r = w.scan()
+        (ox, oy), yaw = lidar_origin(w)
+        ahead = int(np.argmin(np.abs(w.lidar.angles)))
+        expected = (edge + 0.5 - oy) / math.cos(yaw + w.lidar.angles[ahead] - math.pi / 2)
+        assert abs(ox - 5.0) < 0.01 and abs(yaw - math.pi / 2) < 0.01  # the robot stands where it was put
+        assert r[ahead] == pytest.approx(expected, abs=cfg.lidar.resolution + 1e-3)
+        blocks = [Box.from_block(b, "") for ob in sc.roadside for b in ob.blocks]
+        ideal = ideal_ranges_to_boxes(np.array([ox, oy]), yaw, w.lidar.angles, blocks, cfg.lidar.range_max)
+        hit = np.isfinite(ideal)
+        assert hit.sum() > 50 and np.array_equal(np.isfinite(r), hit)
+        assert np.abs(r[hit] - ideal[hit]).max() < cfg.lidar.resolution + 1e-3
+    finally:
+        w.close()
+
+
+def test_driving_into_a_roadside_wall_is_a_contact_naming_it(cfg: RobotConfig, urdf: str,
+        roadside_scenario: Scenario) -> None:
+    # facing the wall (near face edge + 0.15 right of the centre line) from the right lane, 0.2 m of
+    # gap to the bumper
+    sc = roadside_scenario
+    edge = sc.track.lane_width + sc.track.marking_width / 2
+    x, y, yaw = (float(v[0]) for v in sc.track.pose_at(21.0, -(edge + 0.15) + cfg.geometry.base_radius + 0.2))
+    w = SimWorld(sc, cfg, urdf, start_pose=(x, y, yaw - math.pi / 2))
+    try:
+        settle(w)
+        assert not w.contacts
+        touched: set[str] = set()
+        for _ in range(int(2.0 / w.dt)):
+            w.command(0.3, 0.0)
+            w.step()
+            touched |= {c[0] for c in w.contacts}
+        assert touched == {"roadside_1"}
     finally:
         w.close()

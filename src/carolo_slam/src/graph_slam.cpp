@@ -74,6 +74,7 @@ bool GraphSlam::loadMap(const OccupancyMap& map) {
     }
   }
   if (occupied == 0) return false;
+  submap.grid->markAllObserved();
   submap.grid->buildCoarse(options_.constraint_builder.coarse_pool_factor);
   submap.occupied_cells = occupiedCells(*submap.grid, options_.map_min_hits);
   submap.finished = true;
@@ -269,7 +270,7 @@ int GraphSlam::addNode(double stamp, const Pose2D& pose, const Pose2D& odom,
   for (int s : active_submaps_) {
     Submap& submap = submaps_[s];
     const Pose2D in_submap = submap.pose.inverse() * pose;
-    submap.grid->insert(transformPoints(in_submap, points));
+    submap.grid->insert(transformPoints(in_submap, points), in_submap.translation());
     ++submap.num_inserted;
     submap.nodes.push_back(id);
     nodes_[id].submaps.push_back(s);
@@ -348,7 +349,16 @@ ScanResult GraphSlam::addScan(double stamp, const Pose2D& odom_pose, const std::
       }
     }
     const Pose2D start = submap.pose.inverse() * pose;
-    const MatchResult match = tracking_matcher_.match(submap.grid->likelihood(), matching_points, start, start);
+    // Only points where the submap has looked before (see SubmapGrid::observed).
+    std::vector<Eigen::Vector2d> known_area_points;
+    known_area_points.reserve(matching_points.size());
+    for (const auto& p : matching_points) {
+      if (submap.grid->observed(start * p)) known_area_points.push_back(p);
+    }
+    const MatchResult match =
+        known_area_points.size() >= static_cast<size_t>(options_.min_matching_points)
+            ? tracking_matcher_.match(submap.grid->likelihood(), known_area_points, start, start)
+            : MatchResult();
     const Pose2D matched = submap.pose * match.pose;
     result.score = match.score;
     result.degeneracy = match.degeneracy;

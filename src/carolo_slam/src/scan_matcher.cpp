@@ -222,12 +222,17 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
       *std::max_element(refined.begin(), refined.end(), [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
   result.pose = best.pose;
   result.score = best.score;
-  // The runner-up: the best coarse candidate at a clearly different place, refined.
+  // The runner-up: the best of a few distinct coarse candidates at clearly different places, refined (along a
+  // dashed straight the coarse scores are nearly flat, so the first far candidate may sit between two peaks).
+  std::vector<Pose2D> far_candidates;
   for (const auto& candidate : coarse_candidates) {
-    if (translationDistance(candidate.pose, best.pose) > options_.ambiguity_distance) {
-      result.runner_up_score = refine(candidate.pose).score;
-      break;
-    }
+    if (far_candidates.size() >= 4) break;
+    if (translationDistance(candidate.pose, best.pose) <= options_.ambiguity_distance) continue;
+    bool duplicate = false;
+    for (const auto& f : far_candidates) duplicate |= translationDistance(f, candidate.pose) < coarse_step * 1.5;
+    if (duplicate) continue;
+    far_candidates.push_back(candidate.pose);
+    result.runner_up_score = std::max(result.runner_up_score, refine(candidate.pose).score);
   }
   result.ambiguous = result.runner_up_score >= options_.ambiguity_ratio * result.score;
   result.found = result.score >= options_.min_score && !result.ambiguous;

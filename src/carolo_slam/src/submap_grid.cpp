@@ -36,12 +36,15 @@ void SubmapGrid::growToInclude(int min_kx, int min_ky, int max_kx, int max_ky) {
   const int new_width = new_max_kx - new_min_kx + 1, new_height = new_max_ky - new_min_ky + 1;
   std::vector<float> values(static_cast<size_t>(new_width) * new_height, 0.0f);
   std::vector<uint16_t> hits(values.size(), 0);
+  std::vector<uint8_t> observed(values.size(), 0);
   for (int iy = 0; iy < likelihood_.height; ++iy) {
     const size_t src = static_cast<size_t>(iy) * likelihood_.width;
     const size_t dst = static_cast<size_t>(iy + min_ky_ - new_min_ky) * new_width + (min_kx_ - new_min_kx);
     std::copy_n(likelihood_.values.begin() + src, likelihood_.width, values.begin() + dst);
     std::copy_n(hits_.begin() + src, likelihood_.width, hits.begin() + dst);
+    std::copy_n(observed_.begin() + src, likelihood_.width, observed.begin() + dst);
   }
+  observed_.swap(observed);
   likelihood_.values.swap(values);
   hits_.swap(hits);
   min_kx_ = new_min_kx;
@@ -63,7 +66,7 @@ void SubmapGrid::stamp(int kx, int ky, int hit_increment) {
   }
 }
 
-void SubmapGrid::insert(const std::vector<Eigen::Vector2d>& points) {
+void SubmapGrid::insert(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& sensor_origin) {
   if (points.empty()) return;
   const double res = likelihood_.resolution;
   int min_kx = std::numeric_limits<int>::max(), min_ky = min_kx;
@@ -78,9 +81,46 @@ void SubmapGrid::insert(const std::vector<Eigen::Vector2d>& points) {
     max_kx = std::max(max_kx, k.x());
     max_ky = std::max(max_ky, k.y());
   }
+  const int origin_kx = static_cast<int>(std::lround(sensor_origin.x() / res));
+  const int origin_ky = static_cast<int>(std::lround(sensor_origin.y() / res));
+  min_kx = std::min(min_kx, origin_kx);
+  min_ky = std::min(min_ky, origin_ky);
+  max_kx = std::max(max_kx, origin_kx);
+  max_ky = std::max(max_ky, origin_ky);
   growToInclude(min_kx - kernel_radius_, min_ky - kernel_radius_, max_kx + kernel_radius_, max_ky + kernel_radius_);
   for (const auto& k : cells) stamp(k.x(), k.y(), 1);
+  markObserved(points, sensor_origin);
 }
+
+void SubmapGrid::markObserved(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& origin) {
+  // Farthest point per sector; the sector is then filled by arcs one cell apart (a few thousand cells).
+  constexpr int kSectors = 180;
+  const double sector_width = 2.0 * M_PI / kSectors;
+  std::vector<double> farthest(kSectors, 0.0);
+  for (const auto& p : points) {
+    const Eigen::Vector2d d = p - origin;
+    const int sector = std::min(kSectors - 1, static_cast<int>((std::atan2(d.y(), d.x()) + M_PI) / sector_width));
+    farthest[sector] = std::max(farthest[sector], d.norm());
+  }
+  const double res = likelihood_.resolution;
+  for (int sector = 0; sector < kSectors; ++sector) {
+    if (farthest[sector] <= 0.0) continue;
+    const double start_angle = -M_PI + sector * sector_width;
+    for (double r = 0.0; r <= farthest[sector]; r += res) {
+      const int samples = 1 + static_cast<int>(std::ceil(r * sector_width / res));
+      for (int i = 0; i <= samples; ++i) {
+        const double angle = start_angle + sector_width * i / samples;
+        const Eigen::Vector2d q = origin + r * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+        const int ix = static_cast<int>(std::lround(q.x() / res)) - min_kx_;
+        const int iy = static_cast<int>(std::lround(q.y() / res)) - min_ky_;
+        if (ix < 0 || iy < 0 || ix >= width() || iy >= height()) continue;
+        observed_[static_cast<size_t>(iy) * width() + ix] = 1;
+      }
+    }
+  }
+}
+
+void SubmapGrid::markAllObserved() { std::fill(observed_.begin(), observed_.end(), 1); }
 
 void SubmapGrid::insertHits(const Eigen::Vector2d& point, int hit_count) {
   const double res = likelihood_.resolution;
@@ -113,7 +153,7 @@ void SubmapGrid::buildCoarse(int pool_factor) {
 
 size_t SubmapGrid::memoryBytes() const {
   return likelihood_.values.size() * sizeof(float) + coarse_.values.size() * sizeof(float) +
-         hits_.size() * sizeof(uint16_t);
+         hits_.size() * sizeof(uint16_t) + observed_.size();
 }
 
 }  // namespace carolo_slam

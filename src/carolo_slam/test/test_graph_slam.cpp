@@ -191,3 +191,18 @@ int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }
+// DEBUG-TEMP
+namespace carolo_slam {
+TEST(Debug, Trace) {
+  GraphSlam slam{SlamOptions()};
+  Drive drive;
+  for (int i = 0; i < 120; ++i) {
+    const ScanResult r = drive.step(&slam);
+    if (i % 5 == 0)
+      std::printf("%d s=%.1f err=%.3f odomerr=%.3f matched=%d score=%.3f pts=%d q=%s node=%d\n", i, drive.s,
+                  translationDistance(drive.estimate(slam), drive.last_truth),
+                  translationDistance(drive.last_odom, drive.last_truth), r.matched, r.score, r.num_points,
+                  r.quality.c_str(), r.node_added);
+  }
+}
+}  // namespace carolo_slam

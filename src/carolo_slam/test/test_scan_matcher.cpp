@@ -24,7 +24,7 @@ SubmapGrid buildGrid(const SyntheticCircuit& circuit, double s_from, double s_to
     const Pose2D pose = circuit.robotPose(s);
     std::vector<Eigen::Vector2d> world;
     for (const auto& p : circuit.scan(pose, rng)) world.push_back(pose * p);
-    grid.insert(world);
+    grid.insert(world, pose.translation());
   }
   grid.buildCoarse(4);
   return grid;
@@ -68,7 +68,7 @@ TEST(CeresScanMatcher, PriorHoldsTheUnobservableDirection) {
     lines.emplace_back(x, -0.2);
     lines.emplace_back(x, 0.6);
   }
-  grid.insert(lines);
+  grid.insert(lines, Eigen::Vector2d::Zero());
   std::vector<Eigen::Vector2d> scan;
   for (double x = 0.3; x < 2.0; x += 0.02) {
     scan.emplace_back(x, -0.2);
@@ -118,7 +118,7 @@ TEST(CorrelativeScanMatcher, RefusesAmbiguousStraight) {
     lines.emplace_back(x, 0.6);
     if (std::fmod(x + 2.0, 0.4) < 0.2) lines.emplace_back(x, 0.2);
   }
-  grid.insert(lines);
+  grid.insert(lines, Eigen::Vector2d::Zero());
   grid.buildCoarse(4);
   std::vector<Eigen::Vector2d> scan;
   for (const auto& p : lines) {

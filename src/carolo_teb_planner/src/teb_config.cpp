@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include <carolo_params/params.h>
+#include <carolo_params/check.h>
 
 namespace carolo_teb_planner {
 

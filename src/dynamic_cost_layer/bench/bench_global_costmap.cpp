@@ -19,7 +19,6 @@
 namespace {
 using carolo_costmap::bench_support::boxSides;
 using carolo_costmap::bench_support::DriveScenario;
-using carolo_costmap::bench_support::Segment;
 
 // The layers without a parameter server or subscriptions.
 class BenchDynamicLayer : public dynamic_cost_layer::DynamicCostLayer {
@@ -31,12 +30,24 @@ class BenchDynamicLayer : public dynamic_cost_layer::DynamicCostLayer {
   }
 };
 
-// A straight road corridor between two walls with two boxes on the road.
-std::vector<Segment> corridor() {
-  std::vector<Segment> world = {{-1e3, -2.0, 1e3, -2.0}, {-1e3, 2.0, 1e3, 2.0}};
-  for (const auto& side : boxSides(6.0, -0.6, 6.4, -0.2)) world.push_back(side);
-  for (const auto& side : boxSides(9.0, 0.3, 9.4, 0.7)) world.push_back(side);
-  return world;
+// A straight road corridor between two walls with two boxes on the road; the road's right and left
+// border lines; the robot weaves slightly.
+DriveScenario corridorScenario() {
+  DriveScenario scenario;
+  scenario.scanner.frame = "hokuyo_link";
+  scenario.scanner.mount_x = 0.175;
+  scenario.scanner.mount_z = 0.136;
+  scenario.scanner.range_min = 0.09f;
+  scenario.scanner.range_max = 4.0f;
+  scenario.world = {{-1e3, -2.0, 1e3, -2.0}, {-1e3, 2.0, 1e3, 2.0}};
+  for (const auto& side : boxSides(6.0, -0.6, 6.4, -0.2)) scenario.world.push_back(side);
+  for (const auto& side : boxSides(9.0, 0.3, 9.4, 0.7)) scenario.world.push_back(side);
+  scenario.road.line_offsets = {1.35, -0.45};
+  scenario.road.wave_amplitude = 0.0;
+  scenario.road.jitter = 0.0;
+  scenario.weave_amplitude = 0.2;
+  scenario.yaw_amplitude = 0.1;
+  return scenario;
 }
 
 // 100 discs of 1 m radius in base_footprint: 90 inflating, the last 10 clearing (as markfreespace
@@ -71,14 +82,12 @@ int main(int argc, char** argv) {
   auto dynamic = boost::make_shared<BenchDynamicLayer>();
   carolo_costmap::test_support::ObstacleInflationStack stack({180, 180, 0.05, -4.5, -4.5}, 0.05, 10.0, &tf, dynamic,
                                                              "dynamic_layer");
-  // The road's right and left border lines; the robot weaves slightly.
-  const DriveScenario scenario{
-      {"hokuyo_link", 0.175, 0.136, 0.09f, 4.0f}, corridor(), {{1.35, -0.45}, 0.0, 0.0}, 0.2, 0.1};
   const auto feed_discs = [&dynamic](const ros::Time& stamp, std::mt19937& rng) -> std::function<void()> {
     const sensor_msgs::PointCloudPtr discs = makeDiscCloud(stamp, rng);
     return [&dynamic, discs]() { dynamic->cloudCallback(discs); };
   };
-  const auto result = carolo_costmap::bench_support::driveAlongRoad(stack, tf, scenario, iterations, 5, feed_discs);
+  const auto result =
+      carolo_costmap::bench_support::driveAlongRoad(stack, tf, corridorScenario(), iterations, 5, feed_discs);
   std::printf("{\"iterations\": %d, %s}\n", iterations, carolo_costmap::bench_support::driveResultJson(result).c_str());
   // Discs and obstacles must be in the grid, or the figures measure an empty map.
   return result.known_cells > 0 && result.lethal_cells > 0 ? 0 : 1;

@@ -61,10 +61,10 @@ inline double castRay(const std::vector<Segment>& world, double ox, double oy, d
 /** A Hokuyo URG-04LX-like scanner: 683 beams over 240 degrees, 1 cm range noise, mounted ahead of the base. */
 struct Scanner {
   std::string frame;
-  double mount_x;  // in base_footprint, on the robot's axis
-  double mount_z;
-  float range_min;
-  float range_max;
+  double mount_x = 0.0;  // in base_footprint, on the robot's axis
+  double mount_z = 0.0;
+  float range_min = 0.0f;
+  float range_max = 0.0f;
 };
 
 /** The scan the scanner at (lx, ly, yaw) in the world sees; beams beyond range_max are +inf. */
@@ -91,8 +91,8 @@ inline sensor_msgs::LaserScan simulateScan(const Scanner& scanner, const std::ve
 /** Lane-marking points in base_footprint, 0.2 .. 3 m ahead, spread round-robin over the lines. */
 struct RoadMarkings {
   std::vector<double> line_offsets;  // lateral position of each line [m]
-  double wave_amplitude;             // the lines bend by wave_amplitude * sin(x)
-  double jitter;                     // uniform lateral noise in [-jitter, jitter]
+  double wave_amplitude = 0.0;       // the lines bend by wave_amplitude * sin(x)
+  double jitter = 0.0;               // uniform lateral noise in [-jitter, jitter]
 };
 
 inline sensor_msgs::PointCloud2 makeRoadCloud(const RoadMarkings& road, int points, const ros::Time& stamp,
@@ -121,8 +121,8 @@ struct DriveScenario {
   Scanner scanner;
   std::vector<Segment> world;
   RoadMarkings road;
-  double weave_amplitude;  // lateral [m]
-  double yaw_amplitude;    // [rad]
+  double weave_amplitude = 0.0;  // lateral [m]
+  double yaw_amplitude = 0.0;    // [rad]
 };
 
 /** Per-update figures after the warm-up (ms) and what the final master grid holds. */

@@ -8,7 +8,7 @@
 //   std::string prefix() const;  // the namespace, for the names in the error messages
 #pragma once
 
-#include <carolo_params/params.h>
+#include <carolo_params/check.h>
 
 #include "carolo_global_planner/grid_planner.h"
 

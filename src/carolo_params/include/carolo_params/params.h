@@ -8,6 +8,8 @@
 
 #include <ros/node_handle.h>
 
+#include "carolo_params/check.h"
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -16,22 +18,6 @@
 #include <type_traits>
 
 namespace carolo_params {
-
-/** A parameter whose value cannot be used; the message names the parameter's full name. */
-class ParameterError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/** Throws ParameterError naming full_name unless min_value <= value <= max_value (NaN never passes). */
-template <typename T>
-void checkRange(const std::string& full_name, const T& value, const T& min_value, const T& max_value) {
-  if (!(value >= min_value) || !(value <= max_value)) {
-    std::ostringstream msg;
-    msg << "parameter '" << full_name << "' = " << value << " is outside [" << min_value << ", " << max_value << "]";
-    throw ParameterError(msg.str());
-  }
-}
 
 /** Reads nh/name (default_value if unset); a set value of the wrong type is an error, not a default. */
 template <typename T>

@@ -1,5 +1,5 @@
 // The simulated camera's frame: the flat road by a ground-plane homography of a top-down texture,
-// the sky above the horizon, the robot's own top plate and the obstacle boxes drawn on top.
+// the sky above the horizon, the robot's own top plate and the obstacle and roadside boxes drawn on top.
 // The same algorithm as carolo_sim/camera.py (the reference the tests compare against), without
 // ROS, so the node that publishes frames stays thin.
 #pragma once
@@ -51,14 +51,16 @@ struct RendererOptions {
   double body_radius = 0.0;  // m, the top plate seen at the bottom of the image (0 = none)
   double body_height = 0.0;  // m above the ground
   cv::Vec3b obstacle_rgb{190, 120, 60};
+  cv::Vec3b roadside_rgb{110, 140, 170};
   double max_view_distance = 12.0;  // m, boxes farther than this are not drawn
 };
 
 class CameraRenderer {
  public:
+  // `obstacles` and `roadside` (the blocks of the roadside objects) differ only in their colour.
   // Throws std::invalid_argument on an empty texture, a non-positive resolution or image size.
-  CameraRenderer(const PinholeModel& camera, GroundTexture texture, std::vector<Box> boxes,
-                 const RendererOptions& options);
+  CameraRenderer(const PinholeModel& camera, GroundTexture texture, std::vector<Box> obstacles,
+                 const RendererOptions& options, std::vector<Box> roadside = {});
 
   // Renders into `rgb` (CV_8UC3, R first; reallocated only if its size or type differ).
   // T_world_cam: pose of the optical frame; T_world_base: pose of base_footprint, or nullptr.
@@ -74,13 +76,18 @@ class CameraRenderer {
   void fillWorldPolygon(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const std::vector<cv::Vec3d>& poly,
                         const cv::Scalar& color) const;
   bool mayBeVisible(const cv::Matx44d& T_cam_world, const Box& box) const;
-  void drawBox(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const cv::Vec3d& cam_pos, const Box& box) const;
+  void drawBox(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const cv::Vec3d& cam_pos, const Box& box,
+               const cv::Vec3b& rgb_colour) const;
   void drawBody(cv::Mat& rgb, const cv::Matx44d& T_cam_world, const cv::Matx44d& T_world_base) const;
   void addNoise(cv::Mat& rgb);
 
   PinholeModel camera_;
   GroundTexture texture_;
-  std::vector<Box> boxes_;
+  struct ColouredBox {
+    Box box;
+    cv::Vec3b rgb;
+  };
+  std::vector<ColouredBox> boxes_;  // the obstacles, then the roadside blocks
   RendererOptions options_;
   cv::Mat gray_;
   std::mt19937 rng_;

@@ -1,4 +1,4 @@
-"""Camera rendering of the flat road by a planar homography, obstacles drawn on top.
+"""Camera rendering of the flat road by a planar homography, obstacles and roadside objects drawn on top.
 
 The road surface is exact for a planar ground: a top-down texture of the course is warped into
 the pinhole image with the ground-plane homography, so marking pixels land where the analytic
@@ -7,10 +7,12 @@ projection puts them (texture resolution well below one image pixel's ground foo
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import cv2
 import numpy as np
+from carolo_course.roadside import Block
 from carolo_course.track import Obstacle, Track
 
 ROAD_GRAY = 20
@@ -18,6 +20,10 @@ MARKING_GRAY = 235
 OFFROAD_GRAY = 70
 SKY_GRAY = 150
 FILL_SHIFT = 4  # cv2 fixed-point bits: polygons are drawn with 1/16-texel precision
+OBSTACLE_RGB = (190, 120, 60)
+ROADSIDE_RGB = (110, 140, 170)  # blue-grey: not an obstacle's brown, darker than a marking
+
+BoxLike = Obstacle | Block  # x, y, yaw, length, width, height and corners()
 
 
 @dataclass(frozen=True)
@@ -135,12 +141,17 @@ def _clip_half_plane(poly: np.ndarray, a: float, b: float, c: float) -> np.ndarr
 
 
 class CameraRenderer:
-    """Renders 8-bit RGB frames of the road, obstacles and the robot's own top plate."""
+    """Renders 8-bit RGB frames of the road, obstacles, roadside objects and the robot's own top plate.
+
+    The roadside objects are static scenery given once; the obstacles are given with each frame."""
 
     def __init__(self, camera: PinholeCamera, texture: RoadTexture, noise_sigma: float = 0.0,
                  seed: int = 0, body_radius: float = 0.0, body_height: float = 0.0,
-                 obstacle_color: tuple[int, int, int] = (190, 120, 60), max_view_distance: float = 12.0) -> None:
+                 obstacle_color: tuple[int, int, int] = OBSTACLE_RGB, max_view_distance: float = 12.0,
+                 roadside: Sequence[Block] = (), roadside_color: tuple[int, int, int] = ROADSIDE_RGB) -> None:
         self.max_view_distance = max_view_distance
+        self.roadside = list(roadside)
+        self.roadside_color = np.array(roadside_color, float)
         self.camera = camera
         self.texture = texture
         self.noise_sigma = noise_sigma
@@ -176,9 +187,8 @@ class CameraRenderer:
         img = cv2.cvtColor(gray, cv2.COLOR_GRAY2RGB)
         if T_world_base is not None and self.body_radius > 0:
             self._draw_body(img, T_cam_world, T_world_base)
-        for ob in obstacles or []:
-            if self._may_be_visible(T_cam_world, ob):
-                self._draw_box(img, T_cam_world, ob)
+        for ob, colour in self._visible_boxes(T_cam_world, obstacles or []):
+            self._draw_box(img, T_cam_world, ob, colour)
         if self._noise_bank:
             pos, neg = self._noise_bank[int(self.rng.integers(len(self._noise_bank)))]
             r = int(self.rng.integers(cam.height))
@@ -212,14 +222,24 @@ class CameraRenderer:
         pts = np.round(uv * (1 << FILL_SHIFT)).astype(np.int32)
         cv2.fillPoly(img, [pts], tuple(int(c) for c in color), lineType=cv2.LINE_8, shift=FILL_SHIFT)
 
-    def _may_be_visible(self, T_cam_world: np.ndarray, ob: Obstacle) -> bool:
+    def _visible_boxes(self, T_cam_world: np.ndarray, obstacles: Sequence[Obstacle]
+                       ) -> list[tuple[BoxLike, np.ndarray]]:
+        """The boxes that may be in view with their colour, the farthest first: without a depth
+        buffer, nearer boxes (the blocks of a wall along a curve) must paint over farther ones."""
+        cam_pos = -T_cam_world[:3, :3].T @ T_cam_world[:3, 3]
+        boxes = [(ob, self.obstacle_color) for ob in obstacles] + [(b, self.roadside_color) for b in self.roadside]
+        visible = [(float(np.linalg.norm(np.array([ob.x, ob.y, ob.height / 2]) - cam_pos)), k)
+                   for k, (ob, _) in enumerate(boxes) if self._may_be_visible(T_cam_world, ob)]
+        return [boxes[k] for _, k in sorted(visible, key=lambda v: -v[0])]
+
+    def _may_be_visible(self, T_cam_world: np.ndarray, ob: BoxLike) -> bool:
         """Cheap cull: the box's bounding sphere lies at least partly in front of the camera and
         within the distance where the ground is still in view."""
         centre = T_cam_world[:3, :3] @ np.array([ob.x, ob.y, ob.height / 2]) + T_cam_world[:3, 3]
         radius = 0.5 * math.sqrt(ob.length ** 2 + ob.width ** 2 + ob.height ** 2)
         return centre[2] > -radius and float(np.linalg.norm(centre)) < self.max_view_distance + radius
 
-    def _draw_box(self, img: np.ndarray, T_cam_world: np.ndarray, ob: Obstacle) -> None:
+    def _draw_box(self, img: np.ndarray, T_cam_world: np.ndarray, ob: BoxLike, colour: np.ndarray) -> None:
         base = ob.corners()
         bottom = np.column_stack([base, np.zeros(4)])
         top = np.column_stack([base, np.full(4, ob.height)])
@@ -235,7 +255,7 @@ class CameraRenderer:
                 shade = 1.0 if k == 0 else 0.6 + 0.1 * k
                 visible.append((np.linalg.norm(cam_pos - fc), f, shade))
         for _, f, shade in sorted(visible, key=lambda v: -v[0]):
-            self._fill_world_polygon(img, T_cam_world, f, np.clip(self.obstacle_color * shade, 0, 255))
+            self._fill_world_polygon(img, T_cam_world, f, np.clip(colour * shade, 0, 255))
 
     def _draw_body(self, img: np.ndarray, T_cam_world: np.ndarray, T_world_base: np.ndarray) -> None:
         ang = np.linspace(0, 2 * math.pi, 48, endpoint=False)

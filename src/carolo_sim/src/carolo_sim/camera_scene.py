@@ -16,6 +16,7 @@ import cv2
 import numpy as np
 from carolo_course.config import RobotConfig
 from carolo_course.faults import Fault
+from carolo_course.roadside import Block
 from carolo_course.schema import Schema, validate
 from carolo_course.track import Obstacle, Scenario
 from carolo_sim.camera import CameraRenderer, PinholeCamera, RoadTexture
@@ -60,6 +61,7 @@ def camera_scene(scenario: Scenario, cfg: RobotConfig, seed: int, cache_dir: Pat
         "body_radius": float(g.base_radius), "body_height": float(g.base_z + g.base_height),
         "max_view_distance": float(max_view_distance),
         "obstacles": [[ob.x, ob.y, ob.yaw, ob.length, ob.width, ob.height] for ob in scenario.obstacles],
+        "roadside": [[b.x, b.y, b.yaw, b.length, b.width, b.height] for ob in scenario.roadside for b in ob.blocks],
         "dark_windows": dark,
     }
 
@@ -74,7 +76,8 @@ NON_NEGATIVE: Schema = {"type": "number", "minimum": 0}
 CAMERA_SCENE_SCHEMA: Schema = {
     "type": "object", "additionalProperties": False,
     "required": ["texture", "texture_origin", "texture_resolution", "width", "height", "hfov", "noise_sigma", "seed",
-                 "body_radius", "body_height", "max_view_distance", "obstacles", "dark_windows"],
+                 "body_radius", "body_height", "max_view_distance", "obstacles", "roadside",
+                 "dark_windows"],
     "properties": {
         "texture": {"type": "string", "description": "PNG of the road texture"},
         "texture_origin": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2,
@@ -84,6 +87,7 @@ CAMERA_SCENE_SCHEMA: Schema = {
         "seed": {"type": "integer"}, "body_radius": NON_NEGATIVE, "body_height": NON_NEGATIVE,
         "max_view_distance": POSITIVE,
         "obstacles": _rows(6, "[x, y, yaw, length, width, height]"),
+        "roadside": _rows(6, "[x, y, yaw, length, width, height] of each block of the roadside objects"),
         "dark_windows": _rows(2, "[start, end] in s of sim time"),
     },
 }
@@ -91,7 +95,8 @@ CAMERA_SCENE_SCHEMA: Schema = {
 
 def renderer_from_scene(scene: Any, where: str = "camera_scene"
                         ) -> tuple[CameraRenderer, list[Obstacle], list[Fault]]:
-    """The Python renderer for a scene parameter; ValueError names the parameter and the bad field."""
+    """The Python renderer for a scene parameter (the roadside objects are its static scenery), the
+    obstacles and the camera faults; ValueError names the parameter and the bad field."""
     validate(scene, CAMERA_SCENE_SCHEMA, where)
     image = cv2.imread(scene["texture"], cv2.IMREAD_GRAYSCALE)
     if image is None:
@@ -99,9 +104,10 @@ def renderer_from_scene(scene: Any, where: str = "camera_scene"
     x0, y0 = (float(v) for v in scene["texture_origin"])
     texture = RoadTexture.from_image(image, (x0, y0), float(scene["texture_resolution"]))
     cam = PinholeCamera(int(scene["width"]), int(scene["height"]), float(scene["hfov"]))
+    roadside = [Block(*row) for row in scene["roadside"]]
     renderer = CameraRenderer(cam, texture, float(scene["noise_sigma"]), int(scene["seed"]),
                               float(scene["body_radius"]), float(scene["body_height"]),
-                              max_view_distance=float(scene["max_view_distance"]))
+                              max_view_distance=float(scene["max_view_distance"]), roadside=roadside)
     obstacles = [Obstacle(0.0, "", length, width, height, 0.0, x, y, yaw)
                  for x, y, yaw, length, width, height in scene["obstacles"]]
     faults = [Fault("camera", a, b - a) for a, b in scene["dark_windows"]]

@@ -13,7 +13,8 @@ import rospy
 from carolo_course.config import RobotConfig, resolve_robot_config
 from carolo_course.faults import SENSORS, FaultSchedule
 from carolo_course.geometry import yaw_to_quat
-from carolo_course.track import Scenario, load_scenario
+from carolo_course.roadside import Block
+from carolo_course.track import Obstacle, Scenario, load_scenario
 from carolo_sim.camera_scene import camera_scene
 from carolo_sim.ros_time import drop_own_clock_subscription, set_own_time
 from carolo_sim.scheduler import RateSchedule
@@ -354,17 +355,23 @@ class SimulatorNode:
                 pts = np.stack([pts[:-1][on], pts[1:][on]], axis=1).reshape(-1, 2)
             m.points = to_odom(pts)
             arr.markers.append(m)
-        for i, ob in enumerate(self.scenario.obstacles):
+        def cube(ns: str, i: int, ob: Obstacle | Block, color: ColorRGBA) -> Marker:
             m = Marker()
             m.header.frame_id = self.odom_frame
-            m.ns, m.id, m.type, m.action = "obstacles", i, Marker.CUBE, Marker.ADD
+            m.ns, m.id, m.type, m.action = ns, i, Marker.CUBE, Marker.ADD
             p = to_odom(np.array([[ob.x, ob.y]]))[0]
             m.pose.position = Point(p.x, p.y, ob.height / 2)
             q = yaw_to_quat(ob.yaw - yaw0)
             m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w = q
             m.scale.x, m.scale.y, m.scale.z = ob.length, ob.width, ob.height
-            m.color = ColorRGBA(0.75, 0.47, 0.23, 1.0)
-            arr.markers.append(m)
+            m.color = color
+            return m
+
+        for i, ob in enumerate(self.scenario.obstacles):
+            arr.markers.append(cube("obstacles", i, ob, ColorRGBA(0.75, 0.47, 0.23, 1.0)))
+        blocks = [b for ob in self.scenario.roadside for b in ob.blocks]
+        for i, b in enumerate(blocks):
+            arr.markers.append(cube("roadside", i, b, ColorRGBA(0.43, 0.55, 0.67, 1.0)))
         return arr
 
 

@@ -40,7 +40,8 @@ class SyntheticCamera:
         self.camera = PinholeCamera(c.width, c.height, c.hfov)
         self.texture = RoadTexture(self.scenario.track, c.texture_resolution)
         self.renderer = CameraRenderer(self.camera, self.texture, c.noise_sigma if noise else 0.0, seed,
-                                       g.base_radius, g.base_z + g.base_height)
+                                       g.base_radius, g.base_z + g.base_height,
+                                       roadside=[b for ob in self.scenario.roadside for b in ob.blocks])
         self.T_base_cam = camera_in_base(self.cfg)
 
     @property

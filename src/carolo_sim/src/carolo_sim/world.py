@@ -1,4 +1,4 @@
-"""The pybullet world: ground plane, static obstacle boxes and the URDF robot driven by its wheels.
+"""The pybullet world: ground plane, static obstacle and roadside boxes and the URDF robot driven by its wheels.
 
 Nothing here knows ROS: the simulator node calls step() and reads the sensor models.
 """
@@ -13,6 +13,7 @@ import numpy as np
 import pybullet as pb
 from carolo_course.config import RobotConfig
 from carolo_course.geometry import transform, wrap_angle
+from carolo_course.roadside import Block
 from carolo_course.track import Obstacle, Scenario
 from carolo_sim.lidar import LidarModel
 from pybullet_utils.bullet_client import BulletClient
@@ -67,7 +68,7 @@ def strip_footprint(urdf_xml: str) -> tuple[str, str, float]:
 
 @dataclass
 class Box:
-    """A static box in the world (obstacles, walls for tests)."""
+    """A static box in the world (obstacles, roadside objects, walls for tests)."""
 
     x: float
     y: float
@@ -80,6 +81,18 @@ class Box:
     @staticmethod
     def from_obstacle(o: Obstacle, name: str) -> Box:
         return Box(o.x, o.y, o.yaw, o.length, o.width, o.height, name)
+
+    @staticmethod
+    def from_block(b: Block, name: str) -> Box:
+        return Box(b.x, b.y, b.yaw, b.length, b.width, b.height, name)
+
+
+def scenario_boxes(scenario: Scenario) -> list[Box]:
+    """The scenario's static bodies: `obstacle_<i>` on the road, `roadside_<i>` beside it (all the
+    blocks of a wall carry its name, so a contact names the object)."""
+    boxes = [Box.from_obstacle(o, f"obstacle_{i}") for i, o in enumerate(scenario.obstacles)]
+    boxes += [Box.from_block(b, f"roadside_{i}") for i, ob in enumerate(scenario.roadside) for b in ob.blocks]
+    return boxes
 
 
 @dataclass
@@ -116,8 +129,7 @@ class SimWorld:
         self.bc.setTimeStep(dt)
         self.bc.setPhysicsEngineParameter(numSolverIterations=30)
         self._make_ground(self.bc)
-        self.boxes = [Box.from_obstacle(o, f"obstacle_{i}") for i, o in enumerate(scenario.obstacles)]
-        self.boxes += list(extra_boxes or [])
+        self.boxes = scenario_boxes(scenario) + list(extra_boxes or [])
         self.box_ids: dict[int, str] = {}
         for b in self.boxes:
             self.box_ids[self._make_box(self.bc, b)] = b.name

@@ -19,8 +19,8 @@ std::vector<Eigen::Vector2d> voxelFilter(const std::vector<Eigen::Vector2d>& poi
 
 struct CeresMatcherOptions {
   double occupied_space_weight = 1.0;  // weight of the likelihood term (for the mean over the points)
-  double translation_weight = 2.0;     // pull towards the prior's translation, 1/m
-  double rotation_weight = 4.0;        // pull towards the prior's heading, 1/rad
+  double translation_weight = 0.3;     // pull towards the prior's translation, 1/m
+  double rotation_weight = 1.0;        // pull towards the prior's heading, 1/rad
   int max_num_iterations = 15;
 };
 

@@ -39,8 +39,24 @@ class SubmapGrid {
  public:
   SubmapGrid(double resolution, double likelihood_sigma);
 
-  /** Inserts points given in the submap frame. */
-  void insert(const std::vector<Eigen::Vector2d>& points);
+  /**
+   * Inserts points given in the submap frame, seen from sensor_origin (submap frame). Besides the hits, marks
+   * as observed the area the scan saw: in each angular sector around the origin, up to its farthest point.
+   */
+  void insert(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& sensor_origin);
+  /** Marks every cell observed (a saved map: the matcher then uses all points). */
+  void markAllObserved();
+  /**
+   * Whether the cell containing point was observed. The matcher ignores points outside the observed area: a
+   * hit-only likelihood field pulls points at the edge of the known area (the far end of the camera's view of
+   * a straight line) back onto the known part, which makes the pose slip backwards along a straight.
+   */
+  bool observed(const Eigen::Vector2d& point) const {
+    const int ix = static_cast<int>(std::lround((point.x() - likelihood_.origin.x()) / likelihood_.resolution));
+    const int iy = static_cast<int>(std::lround((point.y() - likelihood_.origin.y()) / likelihood_.resolution));
+    if (ix < 0 || iy < 0 || ix >= width() || iy >= height()) return false;
+    return observed_[static_cast<size_t>(iy) * width() + ix] != 0;
+  }
   /** Marks a cell hit hit_count times (used to build a submap from a saved map). */
   void insertHits(const Eigen::Vector2d& point, int hit_count);
   /** Builds the coarse (max-pooled) likelihood used by the correlative search; call when no more inserts come. */
@@ -60,6 +76,7 @@ class SubmapGrid {
  private:
   void growToInclude(int min_kx, int min_ky, int max_kx, int max_ky);
   void stamp(int kx, int ky, int hit_increment);
+  void markObserved(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& origin);
 
   double sigma_;
   int kernel_radius_;
@@ -68,6 +85,7 @@ class SubmapGrid {
   FloatGrid likelihood_;
   FloatGrid coarse_;
   std::vector<uint16_t> hits_;
+  std::vector<uint8_t> observed_;
 };
 
 }  // namespace carolo_slam

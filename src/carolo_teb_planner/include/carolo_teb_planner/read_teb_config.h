@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include <carolo_params/params.h>
+#include <carolo_params/check.h>
 #include <Eigen/Core>
 
 #include "carolo_teb_planner/teb_config.h"

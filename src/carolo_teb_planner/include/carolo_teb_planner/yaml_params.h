@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include <carolo_params/params.h>
+#include <carolo_params/check.h>
 #include <Eigen/Core>
 
 namespace carolo_teb_planner {

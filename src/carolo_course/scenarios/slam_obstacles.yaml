@@ -1,0 +1,48 @@
+# The thesis's fourth SLAM test: slam_roadside's roadside objects plus the five right-lane obstacles
+# of obstacles_right on the road.
+description: SLAM test 4, road and lidar with roadside objects and obstacles on the road
+track: default
+robot: {s: 0.0, lane: right}
+obstacles:
+  - {s: 5.0, lane: right, length: 0.4, width: 0.3, height: 0.3}    # long straight
+  - {s: 14.0, lane: right, length: 0.4, width: 0.3, height: 0.3}   # wide left curve
+  - {s: 21.5, lane: right, length: 0.4, width: 0.3, height: 0.3}   # straight
+  - {s: 31.0, lane: right, length: 0.4, width: 0.3, height: 0.3}   # straight after the hairpin
+  - {s: 45.8, lane: right, length: 0.4, width: 0.3, height: 0.3}   # left curve of the S-bend
+roadside:
+  - {s: 1.5, side: right, distance: 0.3, kind: box}
+  - {s: 3.0, side: left, distance: 0.5, kind: post}
+  - {s: 4.5, side: right, distance: 0.8, kind: wall, length: 1.5}
+  - {s: 6.0, side: left, distance: 0.4, kind: post}
+  - {s: 7.5, side: right, distance: 0.3, kind: box, length: 0.3, width: 0.3, height: 0.5}
+  - {s: 9.0, side: left, distance: 0.5, kind: box}
+  - {s: 10.5, side: right, distance: 0.8, kind: post}
+  - {s: 12.0, side: left, distance: 0.4, kind: wall, length: 1.5}
+  - {s: 13.5, side: right, distance: 0.3, kind: post}
+  - {s: 15.0, side: left, distance: 0.5, kind: box, length: 0.3, width: 0.3, height: 0.5}
+  - {s: 16.5, side: right, distance: 0.8, kind: box}
+  - {s: 18.0, side: left, distance: 0.4, kind: post}
+  - {s: 19.5, side: right, distance: 0.3, kind: wall, length: 1.5}
+  - {s: 21.0, side: left, distance: 0.5, kind: post}
+  - {s: 22.5, side: right, distance: 0.8, kind: box, length: 0.3, width: 0.3, height: 0.5}
+  - {s: 24.0, side: left, distance: 0.4, kind: box}
+  - {s: 25.5, side: right, distance: 0.3, kind: post}
+  - {s: 27.0, side: left, distance: 0.5, kind: wall, length: 1.5}
+  - {s: 28.5, side: right, distance: 0.8, kind: post}
+  - {s: 30.0, side: left, distance: 0.4, kind: box, length: 0.3, width: 0.3, height: 0.5}
+  - {s: 31.5, side: right, distance: 0.3, kind: box}
+  - {s: 33.0, side: left, distance: 0.5, kind: post}
+  - {s: 34.5, side: right, distance: 0.8, kind: wall, length: 1.5}
+  - {s: 36.0, side: left, distance: 0.4, kind: post}
+  - {s: 37.5, side: right, distance: 0.3, kind: box, length: 0.3, width: 0.3, height: 0.5}
+  - {s: 39.0, side: left, distance: 0.5, kind: box}
+  - {s: 40.5, side: right, distance: 0.8, kind: post}
+  - {s: 42.0, side: left, distance: 0.4, kind: wall, length: 1.5}
+  - {s: 43.5, side: right, distance: 0.3, kind: post}
+  - {s: 45.0, side: left, distance: 0.5, kind: box, length: 0.3, width: 0.3, height: 0.5}
+  - {s: 46.5, side: right, distance: 0.8, kind: box}
+  - {s: 48.0, side: left, distance: 0.4, kind: post}
+  - {s: 49.5, side: right, distance: 0.3, kind: wall, length: 1.5}
+  - {s: 51.0, side: left, distance: 0.5, kind: post}
+  - {s: 52.5, side: right, distance: 0.8, kind: box, length: 0.3, width: 0.3, height: 0.5}
+  - {s: 54.0, side: left, distance: 0.4, kind: box}
