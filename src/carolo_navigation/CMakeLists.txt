@@ -21,13 +21,14 @@ target_link_libraries(move_base carolo_navigator ${catkin_LIBRARIES} pluginlib::
 add_dependencies(move_base ${catkin_EXPORTED_TARGETS})
 
 # The planner benchmark (driven by bench/bench_planners.py): the ROS-free cores only, with the
-# deployed configuration read from its source file. By path, not through a dependency on
-# carolo_bringup: that package depends on this one (a cycle in catkin's order).
+# deployed configuration read from its source file (carolo_teb_planner_yaml, which brings yaml-cpp).
+# By path, not through a dependency on carolo_bringup: that package depends on this one (a cycle in
+# catkin's order).
 add_executable(planner_benchmark bench/planner_benchmark.cpp)
 target_compile_definitions(planner_benchmark
   PRIVATE CAROLO_NAVIGATION_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../carolo_bringup/config/navigation.yaml")
-if(TARGET carolo_global_planner_core AND TARGET carolo_teb_planner_core)
-  target_link_libraries(planner_benchmark carolo_global_planner_core carolo_teb_planner_core)
+if(TARGET carolo_global_planner_core AND TARGET carolo_teb_planner_core AND TARGET carolo_teb_planner_yaml)
+  target_link_libraries(planner_benchmark carolo_global_planner_core carolo_teb_planner_core carolo_teb_planner_yaml)
 else()
   target_link_libraries(planner_benchmark ${catkin_LIBRARIES})
 endif()

@@ -12,18 +12,19 @@ find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(pluginlib REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(Eigen3 REQUIRED)
+# Debian's libyaml-cpp-dev ships a CMake config with the target yaml-cpp.
+find_package(yaml-cpp REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES carolo_teb_planner_core carolo_teb_planner
+  LIBRARIES carolo_teb_planner_core carolo_teb_planner carolo_teb_planner_yaml
   CATKIN_DEPENDS ${CATKIN_DEPS}
   DEPENDS EIGEN3)
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 
-# The ROS-free core (carolo_params's header only): configuration and its YAML source, the band, the
-# ceres cost terms and optimisation, obstacles, the feasibility check, the planner tying them.
+# The ROS-free core (carolo_params's header only): configuration, the band, the ceres cost terms and
+# optimisation, obstacles, the feasibility check, the planner tying them.
 add_library(carolo_teb_planner_core
   src/teb_config.cpp
-  src/yaml_params.cpp
   src/band.cpp
   src/band_optimizer.cpp
   src/obstacles.cpp
@@ -32,12 +33,18 @@ add_library(carolo_teb_planner_core
 target_link_libraries(carolo_teb_planner_core Ceres::ceres)
 target_compile_options(carolo_teb_planner_core PRIVATE -Wall -Wextra)
 
+# YamlParams, a parameter YAML file as a parameter source for the tests and the benchmark (the plugin
+# reads the parameter server): yaml-cpp is linked here only, its headers stay out of yaml_params.h.
+add_library(carolo_teb_planner_yaml src/yaml_params.cpp)
+target_link_libraries(carolo_teb_planner_yaml yaml-cpp)
+target_compile_options(carolo_teb_planner_yaml PRIVATE -Wall -Wextra)
+
 # The plugin: adapts carolo_costmap::Costmap2DROS, the parameter server and the global plan to the core.
 add_library(carolo_teb_planner src/teb_local_planner_ros.cpp)
 target_link_libraries(carolo_teb_planner carolo_teb_planner_core ${catkin_LIBRARIES} pluginlib::pluginlib)
 add_dependencies(carolo_teb_planner ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS carolo_teb_planner_core carolo_teb_planner
+install(TARGETS carolo_teb_planner_core carolo_teb_planner carolo_teb_planner_yaml
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
@@ -49,13 +56,14 @@ if(CATKIN_ENABLE_TESTING)
   # so that would be a cycle in catkin's order.
   set(CAROLO_NAVIGATION_YAML "${CMAKE_CURRENT_SOURCE_DIR}/../carolo_bringup/config/navigation.yaml")
   catkin_add_gtest(test_teb_planner test/test_teb_planner.cpp)
-  target_link_libraries(test_teb_planner carolo_teb_planner_core gtest_main)
+  target_link_libraries(test_teb_planner carolo_teb_planner_core carolo_teb_planner_yaml gtest_main)
   target_compile_definitions(test_teb_planner PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}")
   catkin_add_gtest(test_goal_approach test/test_goal_approach.cpp)
-  target_link_libraries(test_goal_approach carolo_teb_planner_core gtest_main)
+  target_link_libraries(test_goal_approach carolo_teb_planner_core carolo_teb_planner_yaml gtest_main)
   target_compile_definitions(test_goal_approach PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}")
   catkin_add_gtest(test_teb_params test/test_teb_params.cpp)
-  target_link_libraries(test_teb_params carolo_teb_planner_core gtest_main)
+  # yaml-cpp directly too: the test lists the deployed file's keys itself, independent of YamlParams.
+  target_link_libraries(test_teb_params carolo_teb_planner_core carolo_teb_planner_yaml yaml-cpp gtest_main)
   target_compile_definitions(test_teb_params PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}")
 
   # The plugin's initialize on a parameter server: a bad value stops it with the parameter's name.

@@ -21,6 +21,8 @@
   <!-- ceres is linked (shared library) and Eigen is in the public headers -->
   <depend>libceres-dev</depend>
   <depend>eigen</depend>
+  <!-- libyaml-cpp-dev: carolo_teb_planner_yaml (YamlParams) -->
+  <depend>yaml-cpp</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <!-- The tests read carolo_bringup/config/navigation.yaml by path, deliberately without a

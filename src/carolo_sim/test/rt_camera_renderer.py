@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """The C++ camera renderer draws what the Python reference draws (run by camera_renderer.test).
 
-The test node plays the simulator: it publishes the camera scenes (obstacles_right, noise off; the
-same course with noise) and triggers at robot poses beside and in front of obstacles, then compares
-every frame with carolo_sim.camera's rendering of the same pose, and with the Python node's frame.
+The test node plays the simulator: it publishes the camera scenes (slam_obstacles: the obstacles of
+obstacles_right and roadside objects, noise off; the same course with noise) and triggers at robot
+poses beside and in front of obstacles and turned towards roadside objects, then compares every
+frame with carolo_sim.camera's rendering of the same pose, and with the Python node's frame.
 """
 from __future__ import annotations
 
@@ -23,6 +24,7 @@ import rostest
 from carolo_course.config import load_robot_config
 from carolo_course.geometry import matrix_to_quat, planar, rpy_to_matrix
 from carolo_course.track import load_scenario
+from carolo_sim.camera import ROADSIDE_RGB
 from carolo_sim.camera_scene import camera_scene, renderer_from_scene
 from carolo_testing.waiting import wait_until
 from geometry_msgs.msg import Pose, PoseArray
@@ -87,7 +89,7 @@ class CameraRendererTest(unittest.TestCase):
         rospy.init_node("rt_camera_renderer")
         ws = Path(rospkg.RosPack().get_path("carolo_description"))
         cls.cfg = load_robot_config(ws / "config" / "arlobot.yaml")
-        cls.scenario = load_scenario("obstacles_right")
+        cls.scenario = load_scenario("slam_obstacles")
         cls.cache = Path(tempfile.mkdtemp(prefix="camera_scene_"))
         cls.cfg.camera.noise_sigma = 0.0
         clean = camera_scene(cls.scenario, cls.cfg, seed=0, cache_dir=cls.cache)
@@ -98,12 +100,27 @@ class CameraRendererTest(unittest.TestCase):
         cls.noisy = Camera("/noisy/", camera_scene(cls.scenario, cls.cfg, seed=3, cache_dir=cls.cache))
         cls.t = 1.0
 
-    def poses(self) -> list[tuple[np.ndarray, np.ndarray]]:
-        """Robot poses in the right lane from 1.5 m before to beside each obstacle, some yawed."""
-        tr, g = self.scenario.track, self.cfg.geometry
+    def mount(self) -> np.ndarray:
+        g = self.cfg.geometry
         mount = np.eye(4)
         mount[:3, :3] = rpy_to_matrix(0, g.camera_pitch, 0) @ OPTICAL
         mount[:3, 3] = (g.camera_x, 0, g.camera_height)
+        return mount
+
+    def roadside_poses(self) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Robot poses in the right lane 1.5 m before every third roadside object (both sides),
+        turned 0.6 rad towards it."""
+        tr, mount = self.scenario.track, self.mount()
+        out = []
+        for ob in self.scenario.roadside[::3]:
+            x, y, yaw = (float(v[0]) for v in tr.pose_at(ob.s - 1.5, tr.lane_offset("right")))
+            T_wb = planar(x, y, yaw + (0.6 if ob.side == "left" else -0.6))
+            out.append((T_wb @ mount, T_wb))
+        return out
+
+    def poses(self) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Robot poses in the right lane from 1.5 m before to beside each obstacle, some yawed."""
+        tr, mount = self.scenario.track, self.mount()
         out = []
         for ob in self.scenario.obstacles:
             for ds, lane, dyaw in ((-1.5, "right", 0.0), (-0.7, "right", 0.25), (-0.45, "left", -0.3),
@@ -121,7 +138,7 @@ class CameraRendererTest(unittest.TestCase):
 
     def test_frames_equal_the_python_reference(self) -> None:
         worst = 1.0
-        for T_wc, T_wb in self.poses():
+        for T_wc, T_wb in self.poses() + self.roadside_poses():
             img = self.clean.shoot(self.next_t(), T_wc, T_wb)
             ref = self.clean.reference.render(T_wc, T_wb, self.clean.obstacles)
             same = float(np.all(img == ref, axis=2).mean())
@@ -146,6 +163,13 @@ class CameraRendererTest(unittest.TestCase):
             shade = img.astype(float) / colour
             seen += int(np.any(np.all(np.abs(shade - shade[..., :1]) < 0.02, axis=2) & (img[..., 0] > 80)))
         self.assertGreaterEqual(seen, 4, "the poses are meant to look at the boxes")
+
+    def test_roadside_objects_are_in_view(self) -> None:
+        shades = [np.floor(np.array(ROADSIDE_RGB) * (0.6 + 0.1 * k)) for k in range(1, 5)]
+        for T_wc, T_wb in self.roadside_poses():
+            img = self.clean.shoot(self.next_t(), T_wc, T_wb)
+            drawn = int(np.any([np.all(img == s, axis=2) for s in shades], axis=0).sum())
+            self.assertGreater(drawn, 100, "the poses are meant to look at the roadside objects")
 
     def test_camera_info_is_the_pinhole_model(self) -> None:
         T_wc, T_wb = self.poses()[0]

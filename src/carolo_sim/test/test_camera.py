@@ -2,13 +2,16 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
+import cv2
 import numpy as np
 import pytest
 from carolo_course.config import RobotConfig
 from carolo_course.geometry import planar, rpy_to_matrix
-from carolo_course.track import Obstacle, Track, load_track
-from carolo_sim.camera import MARKING_GRAY, ROAD_GRAY, CameraRenderer, PinholeCamera, RoadTexture
+from carolo_course.track import Obstacle, Scenario, Track, load_track
+from carolo_sim.camera import MARKING_GRAY, ROAD_GRAY, ROADSIDE_RGB, CameraRenderer, PinholeCamera, RoadTexture
+from carolo_sim.camera_scene import camera_scene, renderer_from_scene
 from carolo_sim.world import SimWorld
 
 OPTICAL = rpy_to_matrix(-math.pi / 2, 0, -math.pi / 2)
@@ -231,10 +234,8 @@ def test_the_camera_draws_a_roadside_box_where_the_pinhole_projection_puts_it(
     scene = camera_scene(sc, cfg, seed=0, cache_dir=tmp_path)
     assert len(scene["roadside"]) == sum(len(ob.blocks) for ob in sc.roadside)
     ren, obstacles, _ = renderer_from_scene(scene)
-    T_wb = np.eye(4)
-    T_wb[:3, :3] = cv2.Rodrigues(np.array([0.0, 0.0, 0.5]))[0]  # in the right lane at s = 3, turned left
-    T_wb[:3, 3] = (3.0, -0.45, 0.0)
-    T_wc = T_wb @ camera_in_base(cfg)
+    T_wb = planar(3.0, -0.45, 0.5)  # in the right lane at s = 3, turned left
+    T_wc = camera_pose(cfg, 3.0, -0.45, 0.5)
     img = ren.render(T_wc, T_wb, obstacles)
     c = cfg.camera
     f = (c.width / 2) / math.tan(c.hfov / 2)

@@ -179,10 +179,18 @@ bool GraphSlam::relocalize(int submap_index, const std::vector<Eigen::Vector2d>&
   const Submap& submap = submaps_[submap_index];
   if (!submap.finished) return false;
   const Pose2D initial = submap.pose.inverse() * around;
+  // Only where the submap has seen most of what the scan sees: elsewhere the few overlapping points fit
+  // too many poses (the start of a straight seen from the curve before it).
+  size_t overlapping = 0;
+  for (const auto& p : points) overlapping += submap.grid->observed(initial * p);
+  if (overlapping < options_.loop_closure_min_overlap * points.size()) return false;
   const SearchResult search = correlative_matcher_.search(*submap.grid, points, initial);
+  fprintf(stderr, "DEBUG reloc submap %d around %.3f %.3f %.3f -> found %d amb %d score %.3f runner %.3f pose %.3f %.3f %.3f\n", submap_index, around.x, around.y, around.theta, search.found, search.ambiguous, search.score, search.runner_up_score, (submap.pose*search.pose).x, (submap.pose*search.pose).y, (submap.pose*search.pose).theta);
   if (!search.found) return false;
-  const std::vector<Eigen::Vector2d> matching =
-      voxelFilter(points, options_.voxel_filter_size, options_.max_matching_points);
+  std::vector<Eigen::Vector2d> matching;
+  for (const auto& p : voxelFilter(points, options_.voxel_filter_size, options_.max_matching_points)) {
+    if (submap.grid->observed(search.pose * p)) matching.push_back(p);
+  }
   const MatchResult refined = refinement_matcher_.match(submap.grid->likelihood(), matching, search.pose, search.pose);
   *pose = submap.pose * (refined.score >= search.score ? refined.pose : search.pose);
   return true;

@@ -21,6 +21,20 @@ double scoreAt(const FloatGrid& grid, const std::vector<Eigen::Vector2d>& points
   return sum / static_cast<double>(points.size());
 }
 
+double overlapScoreAt(const FloatGrid& grid, const MaskGrid& observed, const std::vector<Eigen::Vector2d>& points,
+                      const Pose2D& pose, double min_overlap) {
+  double sum = 0.0;
+  size_t count = 0;
+  for (const auto& p : points) {
+    const Eigen::Vector2d q = pose * p;
+    if (!observed.nearest(q.x(), q.y())) continue;
+    sum += grid.nearest(q.x(), q.y());
+    ++count;
+  }
+  if (count == 0 || count < min_overlap * points.size()) return 0.0;
+  return sum / static_cast<double>(count);
+}
+
 std::vector<Eigen::Vector2d> voxelFilter(const std::vector<Eigen::Vector2d>& points, double voxel_size,
                                          size_t max_points) {
   std::vector<Eigen::Vector2d> kept;
@@ -155,7 +169,9 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
   SearchResult result;
   const std::vector<Eigen::Vector2d> points = voxelFilter(all_points, 2.0 * grid.resolution(), options_.max_points);
   const FloatGrid& coarse = grid.coarseLikelihood();
+  const MaskGrid& coarse_observed = grid.coarseObservedMask();
   if (points.empty() || coarse.width == 0) return result;
+  const double min_count = options_.min_overlap * points.size();
   double max_range = 0.1;
   for (const auto& p : points) max_range = std::max(max_range, p.norm());
   // Angular step: the farthest point moves about one coarse cell.
@@ -178,8 +194,14 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
       for (int ix = -linear_steps; ix <= linear_steps; ++ix) {
         const double tx = initial.x + ix * coarse_step, ty = initial.y + iy * coarse_step;
         double sum = 0.0;
-        for (const auto& q : rotated) sum += coarse.nearest(q.x() + tx, q.y() + ty);
-        coarse_candidates.push_back({Pose2D(tx, ty, normalizeAngle(theta)), sum / points.size()});
+        size_t count = 0;
+        for (const auto& q : rotated) {
+          if (!coarse_observed.nearest(q.x() + tx, q.y() + ty)) continue;
+          sum += coarse.nearest(q.x() + tx, q.y() + ty);
+          ++count;
+        }
+        if (count == 0 || count < min_count) continue;
+        coarse_candidates.push_back({Pose2D(tx, ty, normalizeAngle(theta)), sum / count});
       }
     }
   }
@@ -188,6 +210,7 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
 
   // Refine the best coarse candidates that are distinct places, on the fine grid.
   const FloatGrid& fine = grid.likelihood();
+  const MaskGrid& observed = grid.observedMask();
   const double fine_step = fine.resolution;
   const int fine_linear_steps = options_.coarse_pool_factor / 2 + 1;
   const double fine_angle_step = angle_step / 3.0;
@@ -200,8 +223,14 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
         for (int ix = -fine_linear_steps; ix <= fine_linear_steps; ++ix) {
           const double tx = start.x + ix * fine_step, ty = start.y + iy * fine_step;
           double sum = 0.0;
-          for (const auto& q : rotated) sum += fine.nearest(q.x() + tx, q.y() + ty);
-          const double score = sum / points.size();
+          size_t count = 0;
+          for (const auto& q : rotated) {
+            if (!observed.nearest(q.x() + tx, q.y() + ty)) continue;
+            sum += fine.nearest(q.x() + tx, q.y() + ty);
+            ++count;
+          }
+          if (count == 0 || count < min_count) continue;
+          const double score = sum / count;
           if (score > best.score) best = {Pose2D(tx, ty, normalizeAngle(rotation.theta)), score};
         }
       }
@@ -218,6 +247,9 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
     if (!duplicate) refined.push_back(refine(candidate.pose));
   }
   if (refined.empty()) return result;
+  refined.erase(std::remove_if(refined.begin(), refined.end(), [](const Candidate& c) { return c.score < 0.0; }),
+                refined.end());
+  if (refined.empty()) return result;
   const Candidate best =
       *std::max_element(refined.begin(), refined.end(), [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
   result.pose = best.pose;
@@ -232,7 +264,7 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
     for (const auto& f : far_candidates) duplicate |= translationDistance(f, candidate.pose) < coarse_step * 1.5;
     if (duplicate) continue;
     far_candidates.push_back(candidate.pose);
-    result.runner_up_score = std::max(result.runner_up_score, refine(candidate.pose).score);
+    result.runner_up_score = std::max(result.runner_up_score, std::max(0.0, refine(candidate.pose).score));
   }
   result.ambiguous = result.runner_up_score >= options_.ambiguity_ratio * result.score;
   result.found = result.score >= options_.min_score && !result.ambiguous;

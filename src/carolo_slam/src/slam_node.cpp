@@ -76,6 +76,8 @@ SlamOptions readOptions(const ros::NodeHandle& pnh) {
   o.max_loop_constraints_per_submap = readInRange(pnh, "constraint_builder/max_constraints_per_submap", o.max_loop_constraints_per_submap, 0, 100000);
   o.loop_closure_translation_weight = readInRange(pnh, "constraint_builder/loop_closure_translation_weight", o.loop_closure_translation_weight, 1e-6, 1e6);
   o.loop_closure_rotation_weight = readInRange(pnh, "constraint_builder/loop_closure_rotation_weight", o.loop_closure_rotation_weight, 1e-6, 1e6);
+  o.loop_closure_min_overlap = readInRange(pnh, "constraint_builder/min_overlap", o.loop_closure_min_overlap, 0.0, 1.0);
+  cb.min_overlap = readInRange(pnh, "constraint_builder/min_search_overlap", cb.min_overlap, 0.0, 1.0);
   o.coverage_radius = readInRange(pnh, "coverage_radius", o.coverage_radius, 0.0, 100.0);
   o.coverage_max_angle = readInRange(pnh, "coverage_max_angle", o.coverage_max_angle, 0.0, M_PI);
   o.covered_nodes_before_localization = readInRange(pnh, "covered_nodes_before_localization", o.covered_nodes_before_localization, 1, 1000000);

@@ -42,9 +42,9 @@ void SubmapGrid::growToInclude(int min_kx, int min_ky, int max_kx, int max_ky) {
     const size_t dst = static_cast<size_t>(iy + min_ky_ - new_min_ky) * new_width + (min_kx_ - new_min_kx);
     std::copy_n(likelihood_.values.begin() + src, likelihood_.width, values.begin() + dst);
     std::copy_n(hits_.begin() + src, likelihood_.width, hits.begin() + dst);
-    std::copy_n(observed_.begin() + src, likelihood_.width, observed.begin() + dst);
+    std::copy_n(observed_.values.begin() + src, likelihood_.width, observed.begin() + dst);
   }
-  observed_.swap(observed);
+  observed_.values.swap(observed);
   likelihood_.values.swap(values);
   hits_.swap(hits);
   min_kx_ = new_min_kx;
@@ -52,6 +52,10 @@ void SubmapGrid::growToInclude(int min_kx, int min_ky, int max_kx, int max_ky) {
   likelihood_.width = new_width;
   likelihood_.height = new_height;
   likelihood_.origin = likelihood_.resolution * Eigen::Vector2d(min_kx_, min_ky_);
+  observed_.resolution = likelihood_.resolution;
+  observed_.origin = likelihood_.origin;
+  observed_.width = new_width;
+  observed_.height = new_height;
 }
 
 void SubmapGrid::stamp(int kx, int ky, int hit_increment) {
@@ -114,13 +118,13 @@ void SubmapGrid::markObserved(const std::vector<Eigen::Vector2d>& points, const 
         const int ix = static_cast<int>(std::lround(q.x() / res)) - min_kx_;
         const int iy = static_cast<int>(std::lround(q.y() / res)) - min_ky_;
         if (ix < 0 || iy < 0 || ix >= width() || iy >= height()) continue;
-        observed_[static_cast<size_t>(iy) * width() + ix] = 1;
+        observed_.values[static_cast<size_t>(iy) * width() + ix] = 1;
       }
     }
   }
 }
 
-void SubmapGrid::markAllObserved() { std::fill(observed_.begin(), observed_.end(), 1); }
+void SubmapGrid::markAllObserved() { std::fill(observed_.values.begin(), observed_.values.end(), 1); }
 
 void SubmapGrid::insertHits(const Eigen::Vector2d& point, int hit_count) {
   const double res = likelihood_.resolution;
@@ -137,23 +141,34 @@ void SubmapGrid::buildCoarse(int pool_factor) {
   coarse_.width = (likelihood_.width + pool_factor - 1) / pool_factor;
   coarse_.height = (likelihood_.height + pool_factor - 1) / pool_factor;
   coarse_.values.assign(static_cast<size_t>(coarse_.width) * coarse_.height, 0.0f);
+  coarse_observed_.resolution = coarse_.resolution;
+  coarse_observed_.origin = coarse_.origin;
+  coarse_observed_.width = coarse_.width;
+  coarse_observed_.height = coarse_.height;
+  coarse_observed_.values.assign(coarse_.values.size(), 0);
   for (int cy = 0; cy < coarse_.height; ++cy) {
     for (int cx = 0; cx < coarse_.width; ++cx) {
       float best = 0.0f;
+      uint8_t seen = 0;
       const int fy0 = std::max(0, cy * pool_factor - pool_factor), fy1 = std::min(height(), cy * pool_factor + pool_factor + 1);
       const int fx0 = std::max(0, cx * pool_factor - pool_factor), fx1 = std::min(width(), cx * pool_factor + pool_factor + 1);
       for (int fy = fy0; fy < fy1; ++fy) {
         const float* row = &likelihood_.values[static_cast<size_t>(fy) * width()];
-        for (int fx = fx0; fx < fx1; ++fx) best = std::max(best, row[fx]);
+        const uint8_t* seen_row = &observed_.values[static_cast<size_t>(fy) * width()];
+        for (int fx = fx0; fx < fx1; ++fx) {
+          best = std::max(best, row[fx]);
+          seen |= seen_row[fx];
+        }
       }
       coarse_.values[static_cast<size_t>(cy) * coarse_.width + cx] = best;
+      coarse_observed_.values[static_cast<size_t>(cy) * coarse_.width + cx] = seen;
     }
   }
 }
 
 size_t SubmapGrid::memoryBytes() const {
   return likelihood_.values.size() * sizeof(float) + coarse_.values.size() * sizeof(float) +
-         hits_.size() * sizeof(uint16_t) + observed_.size();
+         hits_.size() * sizeof(uint16_t) + observed_.values.size() + coarse_observed_.values.size();
 }
 
 }  // namespace carolo_slam

@@ -196,13 +196,14 @@ namespace carolo_slam {
 TEST(Debug, Trace) {
   GraphSlam slam{SlamOptions()};
   Drive drive;
-  for (int i = 0; i < 120; ++i) {
+  for (int i = 0; i < 3 * drive.scansPerLap(); ++i) {
     const ScanResult r = drive.step(&slam);
-    if (i % 5 == 0)
-      std::printf("%d s=%.1f err=%.3f odomerr=%.3f matched=%d score=%.3f pts=%d q=%s node=%d\n", i, drive.s,
+    if (r.loop_closed || r.relocalized) std::printf("EVENT %d loop=%d reloc=%d truth %.3f %.3f %.3f\n", i, r.loop_closed, r.relocalized, drive.last_truth.x, drive.last_truth.y, drive.last_truth.theta);
+    if (i % 10 == 0)
+      std::printf("%d s=%.1f err=%.3f odomerr=%.3f matched=%d score=%.3f pts=%d q=%s node=%d mode=%d\n", i, drive.s,
                   translationDistance(drive.estimate(slam), drive.last_truth),
                   translationDistance(drive.last_odom, drive.last_truth), r.matched, r.score, r.num_points,
-                  r.quality.c_str(), r.node_added);
+                  r.quality.c_str(), r.node_added, static_cast<int>(r.mode));
   }
 }
 }  // namespace carolo_slam

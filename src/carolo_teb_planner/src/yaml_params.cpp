@@ -1,375 +1,312 @@
 #include "carolo_teb_planner/yaml_params.h"
 
-#include <cctype>
-#include <cerrno>
-#include <cstdlib>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
 #include <fstream>
 #include <limits>
+#include <optional>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace carolo_teb_planner {
 
 namespace {
 
-struct Line {
-  int indent;
-  std::string text;  // without indentation, comment and trailing blanks
-  int number;        // 1-based, for the messages
+// What a scalar is to rosparam. yaml-cpp resolves no plain scalar (it converts any text on request,
+// "1e3" and "0x10" to a double alike), so the YAML 1.1 resolution rosparam gets from PyYAML's
+// SafeLoader is done here: the same patterns in the same order (bool, float, int, null; the rest
+// is a string). Timestamps and rosparam's deg()/rad() are strings here: no stack file uses them.
+struct Value {
+  enum class Type { kNull, kBool, kInt, kDouble, kString, kMap, kList, kOutOfRange, kUnsupportedTag };
+  Type type = Type::kNull;
+  bool b = false;
+  int i = 0;
+  double d = 0.0;
+  std::string text;  // the scalar as written, or the tag, for the messages
 };
 
-class Parser {
- public:
-  Parser(const std::string& text, std::string origin) : origin_(std::move(origin)) { split(text); }
+const std::regex kBool("yes|Yes|YES|no|No|NO|true|True|TRUE|false|False|FALSE|on|On|ON|off|Off|OFF");
+const std::regex kFloat(
+    "[-+]?[0-9][0-9_]*\\.[0-9_]*([eE][-+][0-9]+)?|\\.[0-9][0-9_]*([eE][-+][0-9]+)?|"
+    "[-+]?[0-9][0-9_]*(:[0-5]?[0-9])+\\.[0-9_]*|[-+]?\\.(inf|Inf|INF)|\\.(nan|NaN|NAN)");
+const std::regex kInt(
+    "[-+]?0b[0-1_]+|[-+]?0[0-7_]+|[-+]?(0|[1-9][0-9_]*)|[-+]?0x[0-9a-fA-F_]+|[-+]?[1-9][0-9_]*(:[0-5]?[0-9])+");
+const std::regex kNull("~|null|Null|NULL|");
 
-  YamlNode document() {
-    YamlNode root;
-    root.kind = YamlNode::Kind::kMap;
-    if (lines_.empty()) return root;
-    size_t i = 0;
-    root = block(i, lines_[0].indent);
-    if (i < lines_.size()) fail(lines_[i], "unexpected indentation");
-    return root;
-  }
-
- private:
-  [[noreturn]] void fail(const Line& line, const std::string& what) const {
-    throw std::runtime_error(origin_ + ":" + std::to_string(line.number) + ": " + what + " in '" + line.text + "'");
-  }
-
-  // Lines without comments and blank lines; a flow collection open at the end of a line continues on
-  // the next ones.
-  void split(const std::string& text) {
-    std::istringstream in(text);
-    std::string raw;
-    int number = 0;
-    while (std::getline(in, raw)) {
-      ++number;
-      if (!raw.empty() && raw.back() == '\r') raw.pop_back();
-      std::string content;
-      char quote = 0;
-      for (size_t k = 0; k < raw.size(); ++k) {
-        const char ch = raw[k];
-        if (quote) {
-          if (ch == quote) quote = 0;
-        } else if (ch == '"' || ch == '\'') {
-          quote = ch;
-        } else if (ch == '#' && (k == 0 || raw[k - 1] == ' ' || raw[k - 1] == '\t')) {
-          break;
-        }
-        content += ch;
-      }
-      while (!content.empty() && (content.back() == ' ' || content.back() == '\t')) content.pop_back();
-      const size_t first = content.find_first_not_of(' ');
-      if (first == std::string::npos) continue;
-      const Line line{static_cast<int>(first), content.substr(first), number};
-      if (line.text[0] == '\t' || content.find('\t') < first) fail(line, "tab in the indentation");
-      if (!lines_.empty() && open_brackets_ > 0) {
-        lines_.back().text += " " + line.text;
-      } else {
-        lines_.push_back(line);
-      }
-      for (char ch : line.text) {  // quotes are rare in the stack's files: brackets in quotes are not counted
-        if (ch == '[' || ch == '{') ++open_brackets_;
-        if (ch == ']' || ch == '}') --open_brackets_;
-      }
-    }
-    if (open_brackets_ != 0 && !lines_.empty()) fail(lines_.back(), "unbalanced brackets");
-  }
-
-  static bool startsSequenceItem(const std::string& text) { return text == "-" || text.rfind("- ", 0) == 0; }
-
-  // A block mapping or block sequence whose lines start at column indent.
-  YamlNode block(size_t& i, int indent) {
-    YamlNode node;
-    if (startsSequenceItem(lines_[i].text)) {
-      node.kind = YamlNode::Kind::kList;
-      while (i < lines_.size() && lines_[i].indent == indent && startsSequenceItem(lines_[i].text)) {
-        const Line& line = lines_[i++];
-        const std::string item = line.text.size() > 2 ? line.text.substr(2) : "";
-        if (item.empty()) {
-          if (i >= lines_.size() || lines_[i].indent <= indent) fail(line, "empty sequence item");
-          node.list.push_back(block(i, lines_[i].indent));
-        } else {
-          if (keyEnd(item) != std::string::npos && item[0] != '{' && item[0] != '[')
-            fail(line, "block mapping in a sequence item (unsupported; use a flow mapping {key: value})");
-          node.list.push_back(flowValue(line, item));
-        }
-      }
-      return node;
-    }
-    node.kind = YamlNode::Kind::kMap;
-    std::set<std::string> keys;
-    while (i < lines_.size() && lines_[i].indent == indent) {
-      const Line& line = lines_[i++];
-      if (startsSequenceItem(line.text)) fail(line, "sequence item in a mapping");
-      const size_t colon = keyEnd(line.text);
-      if (colon == std::string::npos) fail(line, "expected 'key: value'");
-      std::string key = trim(line.text.substr(0, colon));
-      if (key.size() >= 2 && (key[0] == '"' || key[0] == '\'') && key.back() == key[0])
-        key = key.substr(1, key.size() - 2);
-      if (!keys.insert(key).second) fail(line, "duplicate key '" + key + "'");
-      const std::string rest = trim(line.text.substr(colon + 1));
-      YamlNode value;
-      if (!rest.empty()) {
-        value = flowValue(line, rest);
-      } else if (i < lines_.size() &&
-                 (lines_[i].indent > indent || (lines_[i].indent == indent && startsSequenceItem(lines_[i].text)))) {
-        value = block(i, lines_[i].indent);
-      }  // else an empty scalar: null
-      node.map.emplace_back(key, std::move(value));
-    }
-    if (i < lines_.size() && lines_[i].indent > indent) fail(lines_[i], "unexpected indentation");
-    return node;
-  }
-
-  // The ':' ending a block mapping key (followed by a blank or the end), outside quotes and brackets.
-  static size_t keyEnd(const std::string& text) {
-    char quote = 0;
-    int depth = 0;
-    for (size_t k = 0; k < text.size(); ++k) {
-      const char ch = text[k];
-      if (quote) {
-        if (ch == quote) quote = 0;
-      } else if (ch == '"' || ch == '\'') {
-        quote = ch;
-      } else if (ch == '[' || ch == '{') {
-        ++depth;
-      } else if (ch == ']' || ch == '}') {
-        --depth;
-      } else if (ch == ':' && depth == 0 && (k + 1 == text.size() || text[k + 1] == ' ')) {
-        return k;
-      }
-    }
-    return std::string::npos;
-  }
-
-  static std::string trim(const std::string& s) {
-    const size_t a = s.find_first_not_of(' '), b = s.find_last_not_of(' ');
-    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
-  }
-
-  YamlNode flowValue(const Line& line, const std::string& text) {
-    size_t pos = 0;
-    YamlNode node = flow(line, text, pos, false);
-    skipBlanks(text, pos);
-    if (pos != text.size()) fail(line, "unexpected text after the value");
-    return node;
-  }
-
-  static void skipBlanks(const std::string& s, size_t& pos) {
-    while (pos < s.size() && s[pos] == ' ') ++pos;
-  }
-
-  // A flow value from text[pos]; in_flow: inside [] or {}, where ',', ']', '}' and ': ' end a plain scalar.
-  YamlNode flow(const Line& line, const std::string& text, size_t& pos, bool in_flow) {
-    skipBlanks(text, pos);
-    YamlNode node;
-    if (pos >= text.size()) return node;
-    const char ch = text[pos];
-    if (ch == '{' || ch == '[') {
-      const bool is_map = ch == '{';
-      const char close = is_map ? '}' : ']';
-      node.kind = is_map ? YamlNode::Kind::kMap : YamlNode::Kind::kList;
-      ++pos;
-      skipBlanks(text, pos);
-      if (pos < text.size() && text[pos] == close) {
-        ++pos;
-        return node;
-      }
-      while (true) {
-        if (is_map) {
-          YamlNode key = flow(line, text, pos, true);
-          skipBlanks(text, pos);
-          if (key.kind != YamlNode::Kind::kScalar || pos >= text.size() || text[pos] != ':')
-            fail(line, "expected 'key: value' in a flow mapping");
-          ++pos;
-          if (node.find(key.scalar)) fail(line, "duplicate key '" + key.scalar + "'");
-          node.map.emplace_back(key.scalar, flow(line, text, pos, true));
-        } else {
-          node.list.push_back(flow(line, text, pos, true));
-        }
-        skipBlanks(text, pos);
-        if (pos >= text.size()) fail(line, "unterminated flow collection");
-        if (text[pos] == ',') {
-          ++pos;
-          continue;
-        }
-        if (text[pos] != close) fail(line, std::string("expected ',' or '") + close + "'");
-        ++pos;
-        return node;
-      }
-    }
-    if (ch == '"' || ch == '\'') {
-      ++pos;
-      node.quoted = true;
-      while (true) {
-        if (pos >= text.size()) fail(line, "unterminated quoted scalar");
-        const char c = text[pos++];
-        if (c == ch) {
-          if (ch == '\'' && pos < text.size() && text[pos] == '\'') {  // '' is a quote in single quotes
-            node.scalar += '\'';
-            ++pos;
-            continue;
-          }
-          return node;
-        }
-        if (c == '\\' && ch == '"' && pos < text.size()) {
-          node.scalar += text[pos++];
-          continue;
-        }
-        node.scalar += c;
-      }
-    }
-    if (std::string("&*!|>%@`").find(ch) != std::string::npos)
-      fail(line, std::string("unsupported YAML construct '") + ch + "'");
-    size_t end = pos;
-    while (end < text.size()) {
-      const char c = text[end];
-      if (in_flow && (c == ',' || c == ']' || c == '}')) break;
-      if (in_flow && c == ':' &&
-          (end + 1 == text.size() || std::string(" ,]}").find(text[end + 1]) != std::string::npos))
-        break;
-      ++end;
-    }
-    node.scalar = trim(text.substr(pos, end - pos));
-    pos = end;
-    return node;
-  }
-
-  std::string origin_;
-  std::vector<Line> lines_;
-  int open_brackets_ = 0;
-};
-
-bool isNull(const YamlNode& node) {
-  return node.kind == YamlNode::Kind::kScalar && !node.quoted &&
-         (node.scalar.empty() || node.scalar == "~" || node.scalar == "null" || node.scalar == "Null" ||
-          node.scalar == "NULL");
+// PyYAML's construct_yaml_int / construct_yaml_float on text matching kInt / kFloat.
+std::string withoutSign(std::string text, double& sign) {
+  text.erase(std::remove(text.begin(), text.end(), '_'), text.end());
+  sign = !text.empty() && text[0] == '-' ? -1.0 : 1.0;
+  if (!text.empty() && (text[0] == '-' || text[0] == '+')) text.erase(0, 1);
+  return text;
 }
 
-const YamlNode* walk(const YamlNode& from, const std::string& path) {
-  const YamlNode* node = &from;
+double sexagesimal(const std::string& text) {  // "1:30" is 90, "1:30.5" is 90.5
+  double value = 0.0;
+  std::istringstream parts(text);
+  std::string part;
+  while (std::getline(parts, part, ':')) value = value * 60.0 + std::stod(part);
+  return value;
+}
+
+// The int as a double (exact up to 2^53; rosparam's XML-RPC ints are 32 bits anyway).
+double constructInt(const std::string& written) {
+  double sign;
+  const std::string text = withoutSign(written, sign);
+  if (text.find(':') != std::string::npos) return sign * sexagesimal(text);
+  int base = 10;
   size_t start = 0;
-  while (node && start <= path.size()) {
-    const size_t slash = path.find('/', start);
-    const std::string key = path.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
-    if (!key.empty()) node = node->find(key);
-    if (slash == std::string::npos) break;
+  if (text.rfind("0b", 0) == 0) {
+    base = 2, start = 2;
+  } else if (text.rfind("0x", 0) == 0) {
+    base = 16, start = 2;
+  } else if (text.size() > 1 && text[0] == '0') {
+    base = 8, start = 1;
+  }
+  try {
+    return sign * static_cast<double>(std::stoull(text.substr(start), nullptr, base));
+  } catch (const std::out_of_range&) {
+    return sign * std::numeric_limits<double>::infinity();
+  }
+}
+
+double constructFloat(const std::string& written) {
+  double sign;
+  const std::string text = withoutSign(written, sign);
+  if (text == ".inf" || text == ".Inf" || text == ".INF") return sign * std::numeric_limits<double>::infinity();
+  if (text == ".nan" || text == ".NaN" || text == ".NAN") return std::numeric_limits<double>::quiet_NaN();
+  if (text.find(':') != std::string::npos) return sign * sexagesimal(text);
+  return sign * std::strtod(text.c_str(), nullptr);  // as Python's float(): out of range is inf
+}
+
+Value resolve(const YAML::Node& node) {
+  Value v;
+  if (node.IsMap()) {
+    v.type = Value::Type::kMap;
+    return v;
+  }
+  if (node.IsSequence()) {
+    v.type = Value::Type::kList;
+    return v;
+  }
+  if (!node.IsScalar()) return v;  // null: an empty value ("key:" with nothing after it)
+  v.text = node.Scalar();
+  const std::string& tag = node.Tag();
+  // "?": a plain scalar, resolved; "!": quoted, a string; explicit tags of the core schema give
+  // their type (rosparam's !!int "abc" is an error, as here).
+  const auto is = [&](const std::regex& pattern, const char* core_tag) {
+    return tag == "?" ? std::regex_match(v.text, pattern) : tag == std::string("tag:yaml.org,2002:") + core_tag;
+  };
+  const auto checked = [&](const std::regex& pattern, Value::Type type) {
+    if (std::regex_match(v.text, pattern)) {
+      v.type = type;
+    } else {
+      v.type = Value::Type::kUnsupportedTag;
+      v.text = tag + " " + v.text;
+    }
+  };
+  if (tag == "!" || tag == "tag:yaml.org,2002:str") {
+    v.type = Value::Type::kString;
+  } else if (is(kBool, "bool")) {
+    checked(kBool, Value::Type::kBool);
+    v.b = v.text[0] == 'y' || v.text[0] == 'Y' || v.text[0] == 't' || v.text[0] == 'T' || v.text == "on" ||
+          v.text == "On" || v.text == "ON";
+  } else if (is(kFloat, "float")) {
+    checked(kFloat, Value::Type::kDouble);  // !!float on an int's text is a float in PyYAML; rare, rejected
+    v.d = constructFloat(v.text);
+  } else if (is(kInt, "int")) {
+    checked(kInt, Value::Type::kInt);
+    const double value = constructInt(v.text);
+    // XML-RPC, rosparam's transport, has 32-bit ints only: a larger one never reaches a node.
+    if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max())
+      v.type = Value::Type::kOutOfRange;
+    v.i = v.type == Value::Type::kInt ? static_cast<int>(value) : 0;
+    v.d = value;
+  } else if (is(kNull, "null")) {
+    checked(kNull, Value::Type::kNull);
+  } else if (tag == "?") {
+    v.type = Value::Type::kString;
+  } else {
+    v.type = Value::Type::kUnsupportedTag;
+    v.text = tag;
+  }
+  return v;
+}
+
+std::string describe(const Value& v) {
+  switch (v.type) {
+    case Value::Type::kNull:
+      return "an empty value (null)";
+    case Value::Type::kBool:
+      return std::string("the bool ") + (v.b ? "true" : "false");
+    case Value::Type::kInt:
+      return "the int " + v.text;
+    case Value::Type::kDouble:
+      return "the double " + v.text;
+    case Value::Type::kString:
+      return "the string '" + v.text + "'";
+    case Value::Type::kMap:
+      return "a map";
+    case Value::Type::kList:
+      return "a list";
+    case Value::Type::kOutOfRange:
+      return "the int " + v.text + " (outside XML-RPC's 32-bit ints)";
+    case Value::Type::kUnsupportedTag:
+      return "a value with the unsupported tag " + v.text;
+  }
+  return "?";
+}
+
+std::string lineOf(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.is_null() ? "" : " (line " + std::to_string(mark.line + 1) + ")";
+}
+
+// The node at path ("a/b/c"; empty components are skipped) below from, nullopt when absent.
+std::optional<YAML::Node> walk(const YAML::Node& from, const std::string& path) {
+  YAML::Node node = from;
+  size_t start = 0;
+  while (start <= path.size()) {
+    const size_t slash = std::min(path.find('/', start), path.size());
+    const std::string key = path.substr(start, slash - start);
     start = slash + 1;
+    if (key.empty()) continue;
+    if (!node.IsMap()) return std::nullopt;
+    const YAML::Node& map = node;  // the const operator[]: the non-const one inserts the key
+    const YAML::Node child = map[key];
+    if (!child.IsDefined()) return std::nullopt;
+    node.reset(child);  // rebinds; assignment would overwrite the node in the document
   }
   return node;
 }
 
+// yaml-cpp keeps the first of duplicate keys, PyYAML (rosparam) the last: a duplicate would make the
+// tests run another configuration than the robot, so it is an error.
+void checkUniqueKeys(const YAML::Node& node, const std::string& origin) {
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) checkUniqueKeys(item, origin);
+  } else if (node.IsMap()) {
+    std::set<std::string> keys;
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "";
+      if (entry.first.IsScalar() && !keys.insert(key).second)
+        throw carolo_params::ParameterError("parameter file '" + origin + "' has the key '" + key + "' twice" +
+                                            lineOf(entry.first));
+      checkUniqueKeys(entry.second, origin);
+    }
+  }
+}
+
+// The value of name below ns_node as a Value, with the message of a wrong type ready.
+struct Lookup {
+  std::optional<YAML::Node> node;
+  Value value;
+};
+
+Lookup lookup(const YAML::Node& ns_node, const std::string& name) {
+  Lookup l;
+  l.node = walk(ns_node, name);
+  if (l.node) l.value = resolve(*l.node);
+  return l;
+}
+
+carolo_params::ParameterError wrongType(const std::string& full_name, const char* expected, const Lookup& l) {
+  return carolo_params::ParameterError("parameter '" + full_name + "' has the wrong type: expected " + expected +
+                                       ", got " + describe(l.value) + lineOf(*l.node));
+}
+
 }  // namespace
 
-const YamlNode* YamlNode::find(const std::string& key) const {
-  if (kind != Kind::kMap) return nullptr;
-  for (const auto& [k, v] : map)
-    if (k == key) return &v;
-  return nullptr;
-}
-
-YamlNode parseYaml(const std::string& text, const std::string& origin) {
-  return Parser(text, origin).document();
-}
+YamlParams::YamlParams(std::shared_ptr<const YAML::Node> ns_node, std::string ns, std::string origin)
+    : ns_node_(std::move(ns_node)), ns_(std::move(ns)), origin_(std::move(origin)) {}
 
 YamlParams YamlParams::parse(const std::string& text, const std::string& ns, const std::string& origin) {
-  std::shared_ptr<const YamlNode> root;
-  try {
-    root = std::make_shared<const YamlNode>(parseYaml(text, origin));
-  } catch (const std::runtime_error& e) {
-    throw carolo_params::ParameterError(std::string("cannot parse parameter file: ") + e.what());
-  }
-  const YamlNode* ns_node = walk(*root, ns);
-  if (!ns_node || ns_node->kind != YamlNode::Kind::kMap)
+  const YAML::Node root = [&] {
+    try {
+      return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      throw carolo_params::ParameterError("cannot parse parameter file '" + origin + "' (namespace '" + ns +
+                                          "'): line " + std::to_string(e.mark.line + 1) + ", column " +
+                                          std::to_string(e.mark.column + 1) + ": " + e.msg);
+    }
+  }();
+  checkUniqueKeys(root, origin);
+  std::optional<YAML::Node> ns_node = walk(root, ns);
+  // An empty document is an empty top level; a named namespace must be a map.
+  const bool top_level = ns.find_first_not_of('/') == std::string::npos;
+  if (!ns_node || !(ns_node->IsMap() || (top_level && ns_node->IsNull())))
     throw carolo_params::ParameterError("parameter file '" + origin + "' has no namespace '" + ns + "'");
-  return YamlParams(root, ns_node, ns, origin);
+  return YamlParams(std::make_shared<const YAML::Node>(*ns_node), ns, origin);
 }
 
 YamlParams YamlParams::load(const std::string& path, const std::string& ns) {
   std::ifstream in(path);
-  if (!in) throw carolo_params::ParameterError("cannot read parameter file '" + path + "'");
   std::ostringstream text;
-  text << in.rdbuf();
+  if (in) text << in.rdbuf();
+  if (!in || in.bad())
+    throw carolo_params::ParameterError("cannot read parameter file '" + path + "' (namespace '" + ns + "')");
   return parse(text.str(), ns, path);
 }
 
-const YamlNode* YamlParams::lookup(const std::string& name) const {
-  return walk(*ns_node_, name);
+bool YamlParams::has(const std::string& name) const {
+  return walk(*ns_node_, name).has_value();
 }
 
-carolo_params::ParameterError YamlParams::wrongType(const std::string& name) const {
-  return carolo_params::ParameterError("parameter '" + prefix() + "/" + name + "' has the wrong type");
-}
-
-// The types rosparam (PyYAML, YAML 1.1) gives plain scalars: int, float, bool, else string.
-bool YamlParams::convert(const YamlNode& node, double& value) {
-  if (node.kind != YamlNode::Kind::kScalar || node.quoted || node.scalar.empty()) return false;
-  const char* begin = node.scalar.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double parsed = std::strtod(begin, &end);
-  if (end != begin + node.scalar.size() || errno == ERANGE) return false;
-  // strtod also reads "nan", "inf" and hex: PyYAML reads those as strings (.nan, .inf are its floats).
-  for (char c : node.scalar)
-    if (std::string("0123456789+-.eE").find(c) == std::string::npos) return false;
-  value = parsed;
+bool YamlParams::get(const std::string& name, double& value) const {
+  const Lookup l = lookup(*ns_node_, name);
+  if (!l.node) return false;
+  if (l.value.type != Value::Type::kDouble && l.value.type != Value::Type::kInt)
+    throw wrongType(prefix() + "/" + name, "a double", l);
+  value = l.value.d;  // an int is a double, as in carolo_params::read
   return true;
 }
 
-bool YamlParams::convert(const YamlNode& node, int& value) {
-  if (node.kind != YamlNode::Kind::kScalar || node.quoted || node.scalar.empty()) return false;
-  for (size_t k = 0; k < node.scalar.size(); ++k)
-    if (!std::isdigit(static_cast<unsigned char>(node.scalar[k])) &&
-        !(k == 0 && (node.scalar[k] == '-' || node.scalar[k] == '+')))
-      return false;
-  errno = 0;
-  const long parsed = std::strtol(node.scalar.c_str(), nullptr, 10);
-  if (errno == ERANGE || parsed < std::numeric_limits<int>::min() || parsed > std::numeric_limits<int>::max())
-    return false;
-  value = static_cast<int>(parsed);
+bool YamlParams::get(const std::string& name, int& value) const {
+  const Lookup l = lookup(*ns_node_, name);
+  if (!l.node) return false;
+  if (l.value.type != Value::Type::kInt) throw wrongType(prefix() + "/" + name, "an int", l);
+  value = l.value.i;
   return true;
 }
 
-bool YamlParams::convert(const YamlNode& node, bool& value) {
-  if (node.kind != YamlNode::Kind::kScalar || node.quoted) return false;
-  static const std::set<std::string> kTrue{"true", "True", "TRUE", "yes", "Yes", "YES", "on", "On", "ON"};
-  static const std::set<std::string> kFalse{"false", "False", "FALSE", "no", "No", "NO", "off", "Off", "OFF"};
-  if (kTrue.count(node.scalar)) {
-    value = true;
-    return true;
-  }
-  if (kFalse.count(node.scalar)) {
-    value = false;
-    return true;
-  }
-  return false;
+bool YamlParams::get(const std::string& name, bool& value) const {
+  const Lookup l = lookup(*ns_node_, name);
+  if (!l.node) return false;
+  if (l.value.type != Value::Type::kBool) throw wrongType(prefix() + "/" + name, "a bool", l);
+  value = l.value.b;
+  return true;
 }
 
-bool YamlParams::convert(const YamlNode& node, std::string& value) {
-  if (node.kind != YamlNode::Kind::kScalar || isNull(node)) return false;
-  double as_number;
-  bool as_bool;
-  if (!node.quoted && (convert(node, as_number) || convert(node, as_bool))) return false;
-  value = node.scalar;
+bool YamlParams::get(const std::string& name, std::string& value) const {
+  const Lookup l = lookup(*ns_node_, name);
+  if (!l.node) return false;
+  if (l.value.type != Value::Type::kString) throw wrongType(prefix() + "/" + name, "a string", l);
+  value = l.value.text;
   return true;
 }
 
 std::vector<Eigen::Vector2d> YamlParams::readPoints(const std::string& name) const {
-  const YamlNode* node = lookup(name);
   std::vector<Eigen::Vector2d> points;
+  const std::optional<YAML::Node> node = walk(*ns_node_, name);
   if (!node) return points;
   const std::string full = prefix() + "/" + name;
-  if (node->kind != YamlNode::Kind::kList)
-    throw carolo_params::ParameterError("parameter '" + full + "' must be a list of [x, y]");
-  for (size_t i = 0; i < node->list.size(); ++i) {
-    const YamlNode& point = node->list[i];
+  if (!node->IsSequence())
+    throw carolo_params::ParameterError("parameter '" + full + "' must be a list of [x, y]" + lineOf(*node));
+  for (size_t i = 0; i < node->size(); ++i) {
+    const YAML::Node& point = (*node)[i];
+    const auto number = [](const YAML::Node& n, double& out) {
+      const Value v = resolve(n);
+      out = v.d;
+      return v.type == Value::Type::kDouble || v.type == Value::Type::kInt;
+    };
     double x, y;
-    if (point.kind != YamlNode::Kind::kList || point.list.size() != 2 || !convert(point.list[0], x) ||
-        !convert(point.list[1], y))
-      throw carolo_params::ParameterError("parameter '" + full + "[" + std::to_string(i) + "]' must be [x, y]");
+    if (!point.IsSequence() || point.size() != 2 || !number(point[0], x) || !number(point[1], y))
+      throw carolo_params::ParameterError("parameter '" + full + "[" + std::to_string(i) + "]' must be [x, y]" +
+                                          lineOf(point));
     points.emplace_back(x, y);
   }
   return points;

@@ -1,12 +1,12 @@
-// The TEB's parameters: the YAML source against hand-read documents, the deployed file against the
-// parameter names the reader knows, and bad values rejected with the parameter's full name, its value
-// and its range (never replaced by a default).
+// The TEB's parameters: the YAML source (YamlParams on yaml-cpp) against small hand-written
+// documents, the deployed file against the parameter names the reader knows, and bad values rejected
+// with the parameter's full name, its value and its range (never replaced by a default).
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,10 +15,8 @@
 
 using carolo_params::ParameterError;
 using carolo_teb_planner::FootprintModel;
-using carolo_teb_planner::parseYaml;
 using carolo_teb_planner::readTebConfig;
 using carolo_teb_planner::TebConfig;
-using carolo_teb_planner::YamlNode;
 using carolo_teb_planner::YamlParams;
 
 namespace {
@@ -60,53 +58,13 @@ class RecordingParams {
 
 }  // namespace
 
-TEST(YamlParser, ReadsTheStackSubset) {
-  const YamlNode root = parseYaml(
-      "# comment\n"
-      "a: 1   # trailing comment\n"
-      "nested:\n"
-      "  b: 'quoted # not a comment'\n"
-      "  deeper:\n"
-      "    c: -2.5e-1\n"
-      "flow: {type: polygon, vertices: [[0.3, 0.2], [-0.2, 0.2],\n"
-      "       [-0.2, -0.2]]}\n"
-      "items:\n"
-      "  - {name: x, type: 'a::B'}\n"
-      "  - plain\n"
-      "empty:\n"
-      "after: true\n",
-      "doc");
-  ASSERT_EQ(root.kind, YamlNode::Kind::kMap);
-  ASSERT_EQ(root.map.size(), 6u);
-  EXPECT_EQ(root.find("a")->scalar, "1");
-  EXPECT_EQ(root.find("nested")->find("b")->scalar, "quoted # not a comment");
-  EXPECT_TRUE(root.find("nested")->find("b")->quoted);
-  EXPECT_EQ(root.find("nested")->find("deeper")->find("c")->scalar, "-2.5e-1");
-  const YamlNode& vertices = *root.find("flow")->find("vertices");
-  ASSERT_EQ(vertices.list.size(), 3u);
-  EXPECT_EQ(vertices.list[2].list[1].scalar, "-0.2");
-  const YamlNode& items = *root.find("items");
-  ASSERT_EQ(items.kind, YamlNode::Kind::kList);
-  ASSERT_EQ(items.list.size(), 2u);
-  EXPECT_EQ(items.list[0].find("type")->scalar, "a::B");
-  EXPECT_EQ(items.list[1].scalar, "plain");
-  EXPECT_EQ(root.find("empty")->scalar, "");
-  EXPECT_EQ(root.find("after")->scalar, "true");
-}
-
-TEST(YamlParser, RejectsWhatItCannotRead) {
-  EXPECT_THROW(parseYaml("a:\n  b: 1\n    c: 2\n", "doc"), std::runtime_error);  // indentation
-  EXPECT_THROW(parseYaml("a: [1, 2\n", "doc"), std::runtime_error);              // unbalanced
-  EXPECT_THROW(parseYaml("a: &anchor 1\n", "doc"), std::runtime_error);          // anchors
-  EXPECT_THROW(parseYaml("a: 1\na: 2\n", "doc"), std::runtime_error);            // duplicate key
-  EXPECT_THROW(parseYaml("just text\n", "doc"), std::runtime_error);             // no key
-  EXPECT_THROW(YamlParams::parse("a: 1\n", "TebLocalPlannerROS", "doc"), ParameterError);
-  EXPECT_THROW(YamlParams::load("/nonexistent/navigation.yaml", "TebLocalPlannerROS"), ParameterError);
-}
-
 TEST(YamlParams, GivesRosparamsTypes) {
   const YamlParams p = YamlParams::parse(
-      "ns:\n  i: 3\n  d: 0.5\n  b: false\n  s: odometry/filtered\n  q: '0.5'\n  sub: {x: 2}\n", "ns", "doc");
+      "ns:\n  i: 3\n  d: 0.5\n  b: false\n  s: odometry/filtered\n  q: '0.5'\n  sub: {x: 2}\n"
+      "  yes_: yes\n  off_: Off\n  neg: -2.5e-1\n  dot: 1.\n  e_no_dot: 1e3\n  hex: 0x1F\n  oct: 017\n"
+      "  under: 1_000\n  sexa: 1:30\n  inf: -.inf\n  big: 4294967296\n  nul: ~\n  empty:\n"
+      "  dq: \"true\"\n  tagged_str: !!str 3\n",
+      "ns", "doc");
   EXPECT_EQ(p.read("i", 0), 3);
   EXPECT_DOUBLE_EQ(p.read("i", 0.0), 3.0);  // an int is a double
   EXPECT_DOUBLE_EQ(p.read("d", 0.0), 0.5);
@@ -114,10 +72,93 @@ TEST(YamlParams, GivesRosparamsTypes) {
   EXPECT_EQ(p.read<std::string>("s", ""), "odometry/filtered");
   EXPECT_DOUBLE_EQ(p.read("sub/x", 0.0), 2.0);
   EXPECT_DOUBLE_EQ(p.read("unset", 7.5), 7.5);
-  EXPECT_THROW(p.read("d", 0), ParameterError);      // a double is not an int
-  EXPECT_THROW(p.read("q", 0.0), ParameterError);    // a quoted number is a string
+  EXPECT_THROW(p.read("d", 0), ParameterError);    // a double is not an int
+  EXPECT_THROW(p.read("q", 0.0), ParameterError);  // a quoted number is a string
+  EXPECT_EQ(p.read<std::string>("q", ""), "0.5");
   EXPECT_THROW(p.read("s", false), ParameterError);  // a string is not a bool
   EXPECT_THROW(p.read<std::string>("i", ""), ParameterError);
+  // YAML 1.1 as PyYAML resolves it for rosparam (yaml-cpp alone would read 1e3 as a number).
+  EXPECT_TRUE(p.read("yes_", false));
+  EXPECT_FALSE(p.read("off_", true));
+  EXPECT_DOUBLE_EQ(p.read("neg", 0.0), -0.25);
+  EXPECT_DOUBLE_EQ(p.read("dot", 0.0), 1.0);
+  EXPECT_EQ(p.read<std::string>("e_no_dot", ""), "1e3");  // no '.': a string to PyYAML
+  EXPECT_THROW(p.read("e_no_dot", 0.0), ParameterError);
+  EXPECT_EQ(p.read("hex", 0), 31);
+  EXPECT_EQ(p.read("oct", 0), 15);
+  EXPECT_EQ(p.read("under", 0), 1000);
+  EXPECT_EQ(p.read("sexa", 0), 90);
+  EXPECT_TRUE(std::isinf(p.read("inf", 0.0)) && p.read("inf", 0.0) < 0);
+  EXPECT_THROW(p.read("big", 0), ParameterError);  // beyond XML-RPC's 32-bit ints
+  EXPECT_THROW(p.read("nul", 0.0), ParameterError);
+  EXPECT_THROW(p.read<std::string>("empty", ""), ParameterError);
+  EXPECT_TRUE(p.has("empty"));
+  EXPECT_EQ(p.read<std::string>("dq", ""), "true");
+  EXPECT_THROW(p.read("dq", false), ParameterError);
+  EXPECT_EQ(p.read<std::string>("tagged_str", ""), "3");
+  EXPECT_THROW(p.read("sub", 0.0), ParameterError);  // a map is no double
+}
+
+TEST(YamlParams, ReadsNestedNamespacesAndPoints) {
+  const std::string text =
+      "# comment\n"
+      "top: 1\n"
+      "a:\n"
+      "  b:\n"
+      "    c: 'quoted # not a comment'\n"
+      "    fp: {type: polygon, vertices: [[0.3, 0.2], [-0.2, 0.2],\n"
+      "         [-0.2, -1]]}\n";
+  const YamlParams ab = YamlParams::parse(text, "a/b", "doc");
+  EXPECT_EQ(ab.prefix(), "doc:a/b");
+  EXPECT_EQ(ab.read<std::string>("c", ""), "quoted # not a comment");
+  EXPECT_EQ(ab.read<std::string>("fp/type", ""), "polygon");
+  const std::vector<Eigen::Vector2d> points = ab.readPoints("fp/vertices");
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_DOUBLE_EQ(points[2].y(), -1.0);
+  EXPECT_TRUE(ab.readPoints("unset").empty());
+  EXPECT_FALSE(ab.has("top"));  // outside the namespace
+  EXPECT_EQ(YamlParams::parse(text, "", "doc").read("top", 0), 1);
+  EXPECT_EQ(YamlParams::parse(text, "a", "doc").read<std::string>("b/fp/type", ""), "polygon");
+  EXPECT_THROW(ab.readPoints("c"), ParameterError);
+  EXPECT_TRUE(YamlParams::parse("", "", "empty").readPoints("x").empty());  // an empty file: no parameters
+}
+
+TEST(YamlParams, ErrorsNameTheFileTheNamespaceAndTheKey) {
+  const auto message = [](auto&& f) -> std::string {
+    try {
+      f();
+    } catch (const ParameterError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  // A missing file.
+  std::string m = message([] { YamlParams::load("/nonexistent/navigation.yaml", "TebLocalPlannerROS"); });
+  EXPECT_NE(m.find("'/nonexistent/navigation.yaml'"), std::string::npos) << m;
+  EXPECT_NE(m.find("TebLocalPlannerROS"), std::string::npos) << m;
+  // A parse error, with yaml-cpp's line and column (1-based).
+  m = message([] { YamlParams::parse("ns:\n  a: [1, 2\n  b: 3\n", "ns", "bad.yaml"); });
+  EXPECT_NE(m.find("cannot parse parameter file 'bad.yaml' (namespace 'ns'): line "), std::string::npos) << m;
+  EXPECT_NE(m.find(", column "), std::string::npos) << m;
+  m = message([] { YamlParams::parse("ns:\n  a: 1\n a: 2\n", "ns", "bad.yaml"); });
+  EXPECT_NE(m.find("line 3"), std::string::npos) << m;
+  // A missing namespace (also one that is not a map).
+  m = message([] { YamlParams::parse("a: 1\n", "TebLocalPlannerROS", "doc"); });
+  EXPECT_NE(m.find("'doc' has no namespace 'TebLocalPlannerROS'"), std::string::npos) << m;
+  EXPECT_THROW(YamlParams::parse("a: 1\n", "a", "doc"), ParameterError);
+  EXPECT_THROW(YamlParams::parse("a:\n  b: 1\n", "a/b/c", "doc"), ParameterError);
+  // A duplicate key: yaml-cpp would keep the first, rosparam the last.
+  m = message([] { YamlParams::parse("ns:\n  a: 1\n  b: 2\n  a: 3\n", "ns", "dup.yaml"); });
+  EXPECT_NE(m.find("'dup.yaml' has the key 'a' twice (line 4)"), std::string::npos) << m;
+  // A wrong type: the full name, what was expected, what is there and where.
+  const YamlParams p = YamlParams::parse("x:\n  y:\n    v: fast\n", "x/y", "f.yaml");
+  m = message([&] { p.read("v", 0.0); });
+  EXPECT_NE(m.find("parameter 'f.yaml:x/y/v' has the wrong type: expected a double, got the string 'fast' (line 3)"),
+            std::string::npos)
+      << m;
+  // Unsupported tags are errors, never silently misread.
+  EXPECT_THROW(YamlParams::parse("ns:\n  a: !radians 1\n", "ns", "doc").read("a", 0.0), ParameterError);
+  EXPECT_THROW(YamlParams::parse("ns:\n  a: !!int abc\n", "ns", "doc").read("a", 0), ParameterError);
 }
 
 TEST(TebParams, DeployedFileIsValidAndHasNoUnknownKeys) {
@@ -125,28 +166,22 @@ TEST(TebParams, DeployedFileIsValidAndHasNoUnknownKeys) {
   std::set<std::string> read_names;
   const TebConfig c = readTebConfig(RecordingParams(deployed, &read_names));
   read_names.insert("odom_topic");  // read by the plugin, not the core
-  const YamlNode root = parseYaml(
-      [] {
-        std::ifstream in(CAROLO_NAVIGATION_YAML);
-        std::ostringstream text;
-        text << in.rdbuf();
-        return text.str();
-      }(),
-      "navigation.yaml");
-  const YamlNode& ns = *root.find("TebLocalPlannerROS");
+  // The file's keys, listed with yaml-cpp itself (nested maps as "a/b", as the readers name them).
+  const YAML::Node ns = YAML::LoadFile(CAROLO_NAVIGATION_YAML)["TebLocalPlannerROS"];
+  ASSERT_TRUE(ns.IsMap());
   std::vector<std::string> keys;
-  for (const auto& [key, value] : ns.map) {
-    if (value.kind == YamlNode::Kind::kMap)
-      for (const auto& entry : value.map) keys.push_back(key + "/" + entry.first);
+  for (const auto& entry : ns) {
+    const std::string key = entry.first.as<std::string>();
+    if (entry.second.IsMap())
+      for (const auto& sub : entry.second) keys.push_back(key + "/" + sub.first.as<std::string>());
     else
       keys.push_back(key);
   }
   ASSERT_FALSE(keys.empty());
   for (const std::string& key : keys) EXPECT_TRUE(read_names.count(key)) << "unknown TEB parameter " << key;
   // The example: the deployed value, not the built-in default 0.25.
-  double file_value = 0.0;
-  ASSERT_TRUE(ns.find("min_obstacle_dist"));
-  file_value = std::stod(ns.find("min_obstacle_dist")->scalar);
+  ASSERT_TRUE(ns["min_obstacle_dist"].IsDefined());
+  const double file_value = ns["min_obstacle_dist"].as<double>();
   EXPECT_DOUBLE_EQ(c.min_obstacle_dist, file_value);
 }
 

@@ -11,6 +11,7 @@
 #include <sensor_msgs/point_cloud2_iterator.h>
 #include <tf2_ros/buffer.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>

@@ -26,20 +26,39 @@ of a 2 m curve, so passing a right-lane obstacle is physically possible on every
 (the oracle driver passes such obstacles in 2 m curves in the simulator without contact). Hence
 right-lane obstacles are allowed in tight curves by default; `min_right_radius` (e.g. 2.5 m)
 keeps them out of curves tighter than that as a policy, for runs that should avoid that case.
+
+Harder cases (options; the defaults give the courses they always gave, seed for seed):
+- `CourseParams.min_radius` down to 1.5 m. The lane width stays 0.9 m, so the right lane of a
+  1.5 m curve has 1.95 m radius in a left curve and 1.05 m in a right one, and the inner road edge
+  (marking outside) 0.575 m. The clearance rule still holds: D = 2.8 m < 2·1.5 m, so
+  s_min = 3·asin(2.8 / 3) ≈ 3.61 m, and no curve of the allowed radii brings two points that far
+  apart along the loop closer than D; the passability rule samples each footprint, so an
+  obstacle that a 1.5 m curve leaves no corridor beside is refused as before.
+- `CourseParams.s_bend_gap = (0, 0)` (`tight_s_bends()`): every S-bend without a straight between
+  its two curves.
+- `ScenarioParams.placement = "curves"`: every obstacle in a curve (its centre on an arc) or right
+  after one (its footprint on the straight, a curve ending at most `after_curve` m behind it),
+  both kinds if there are at least two obstacles.
+- `ScenarioParams.slalom_spacing > 0`: the obstacles form one slalom, lanes alternating from the
+  right lane, each `slalom_spacing` (rounded up to the s grid) after the previous one; the slalom's
+  own spacing replaces `min_spacing`.
+- `random_roadside`: roadside objects (see carolo_course.roadside) off the road, on both sides.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from carolo_course.geometry import wrap_angle
+from carolo_course.roadside import KIND_SIZES, SIDES, parse_roadside, roadside_problem
 from carolo_course.track import Track, parse_track
 
 LANE_MODES = ("right", "left", "mixed")
+PLACEMENTS = ("anywhere", "curves")
 
 
 @dataclass(frozen=True)
@@ -75,6 +94,19 @@ class CourseParams:
     max_tries: int = 5000
 
 
+def tight_s_bends(p: CourseParams) -> CourseParams:
+    """The course parameters with every S-bend's two curves joined directly (no straight between)."""
+    return replace(p, s_bend_gap=(0.0, 0.0))
+
+
+@dataclass(frozen=True)
+class RoadsideParams:
+    distance: tuple[float, float] = (0.2, 0.8)     # m from the road edge, multiples of 0.05
+    wall_length: tuple[float, float] = (1.0, 3.0)  # m, multiples of 0.5
+    gap: float = 1.0                               # m along s between objects on the same side
+    max_tries: int = 200                           # per object
+
+
 @dataclass(frozen=True)
 class ScenarioParams:
     robot_s: float = 0.0
@@ -88,6 +120,9 @@ class ScenarioParams:
     min_right_radius: float = 0.0      # m, no right-lane obstacle where the centre radius is smaller
     #                                    (0: none excluded; passing is possible on every radius >= 2 m)
     curve_window: float = 0.5          # m before/after the footprint in which that radius counts
+    placement: str = "anywhere"        # "anywhere": on straights and in curves; "curves": in and right after curves
+    after_curve: float = 1.0           # m, "right after a curve": at most this from the curve's end to the footprint
+    slalom_spacing: float = 0.0        # m between the obstacles of a slalom (0: no slalom)
     robot_width: float = 0.449         # m, swept width of the robot (ArloBot: base diameter)
     pass_clearance: float = 0.05       # m, each side of the robot when passing
     s_step: float = 0.05               # m, grid of obstacle positions
@@ -351,33 +386,125 @@ def _lanes(rng: np.random.Generator, n: int, mode: str) -> list[str]:
     return _both_then_random(rng, n, ("right", "left"))
 
 
+def _after_curve_mask(track: Track, s: np.ndarray, length: float, q: ScenarioParams) -> np.ndarray:
+    """Footprints centred at s that stand on a straight with a curve ending at most q.after_curve
+    behind their rear edge."""
+    half = length / 2
+    on_straight = np.abs(track.curvature_at(np.concatenate([s - half, s, s + half]))).reshape(3, -1).max(axis=0) == 0
+    behind = s[:, None] - half - np.linspace(0.0, q.after_curve, 21)[None, :]
+    curve_behind = (track.curvature_at(behind.ravel()).reshape(behind.shape) != 0).any(axis=1)
+    return on_straight & curve_behind
+
+
+def _pool(track: Track, cand: np.ndarray, kind: str, length: float, q: ScenarioParams) -> np.ndarray:
+    """The candidates for an obstacle of this kind. "straight" and "curve" (the default placement)
+    fall back to the other if there is none; "in_curve" and "after_curve" do not."""
+    curved = track.curvature_at(cand) != 0
+    if kind == "in_curve":
+        return cand[curved]
+    if kind == "after_curve":
+        return cand[_after_curve_mask(track, cand, length, q)]
+    return cand[curved] if kind == "curve" and curved.any() else cand[~curved] if (~curved).any() else cand
+
+
+def _dims(rng: np.random.Generator, q: ScenarioParams) -> dict[str, float]:
+    return {k: round(float(rng.uniform(*getattr(q, k))), 2) for k in ("length", "width", "height")}
+
+
+def _scenario_dict(tr: Track, q: ScenarioParams, track_ref: str, placed: list[dict]) -> dict:
+    placed.sort(key=lambda o: o["s"])
+    return {"name": tr.name, "track": track_ref, "robot": {"s": q.robot_s, "lane": q.robot_lane}, "obstacles": placed}
+
+
+def _spread(rng: np.random.Generator, tr: Track, lanes: list[str], q: ScenarioParams) -> list[dict] | None:
+    """One try at obstacles at least min_spacing apart, of the placement's kinds."""
+    options = ("in_curve", "after_curve") if q.placement == "curves" else ("straight", "curve")
+    placed: list[dict] = []
+    for olane, kind in zip(lanes, _both_then_random(rng, len(lanes), options), strict=True):
+        dims = _dims(rng, q)
+        cand = _candidates(tr, olane, dims["length"], dims["width"], q)
+        if placed and cand.size:
+            taken = np.array([o["s"] for o in placed])
+            cand = cand[_cyclic(cand[:, None] - taken[None, :], tr.length).min(axis=1) >= q.min_spacing]
+        pick = _pool(tr, cand, kind, dims["length"], q) if cand.size else cand
+        if not pick.size:
+            return None
+        placed.append({"s": float(pick[int(rng.integers(pick.size))]), "lane": olane, **dims})
+    return placed
+
+
+def slalom_lanes(n: int) -> list[str]:
+    return ["right" if i % 2 == 0 else "left" for i in range(n)]
+
+
+def _slalom(rng: np.random.Generator, tr: Track, n: int, q: ScenarioParams) -> list[dict] | None:
+    """One try at a slalom: n obstacles of alternating lanes (the first on the right), each
+    slalom_spacing (rounded up to the s grid) after the previous; the first at a random start
+    where every one of them is a valid position."""
+    step = int(math.ceil(q.slalom_spacing / q.s_step - 1e-9))
+    lanes = slalom_lanes(n)
+    dims = [_dims(rng, q) for _ in lanes]
+    n_grid = int(tr.length / q.s_step)
+    valid = np.ones(n_grid, bool)
+    for i, (olane, d) in enumerate(zip(lanes, dims, strict=True)):
+        ok = np.zeros(n_grid + i * step, bool)
+        ok[np.round(_candidates(tr, olane, d["length"], d["width"], q) / q.s_step).astype(int)] = True
+        valid &= ok[i * step:i * step + n_grid]
+    starts = np.nonzero(valid)[0]
+    if not starts.size:
+        return None
+    first = int(starts[int(rng.integers(starts.size))])
+    return [{"s": round((first + i * step) * q.s_step, 6), "lane": olane, **d}
+            for i, (olane, d) in enumerate(zip(lanes, dims, strict=True))]
+
+
 def random_scenario(rng: np.random.Generator, track: dict | Track, n_obstacles: int, lane: str = "right",
                     params: ScenarioParams | None = None, track_ref: str = "track.yaml") -> dict:
     """A scenario mapping with n_obstacles on `lane` (right|left|mixed: both lanes), on straights
-    and in curves, at least min_spacing apart along s and clear of the robot's start."""
+    and in curves (or in and right after curves: q.placement "curves"), at least min_spacing apart
+    along s and clear of the robot's start; with q.slalom_spacing > 0, one slalom instead (the
+    lanes alternate whatever `lane` says)."""
     q = params or ScenarioParams()
+    if q.placement not in PLACEMENTS:
+        raise ValueError(f"placement must be one of {', '.join(PLACEMENTS)}, got {q.placement!r}")
+    if q.slalom_spacing < 0 or (q.slalom_spacing > 0 and q.placement != "anywhere"):
+        raise ValueError("a slalom needs slalom_spacing > 0 and places its obstacles itself (placement 'anywhere')")
     tr = track if isinstance(track, Track) else parse_track(track, "<generated>")
     lanes = _lanes(rng, n_obstacles, lane)
     for _ in range(q.max_tries):
-        placed: list[dict] = []
-        kinds = _both_then_random(rng, n_obstacles, ("straight", "curve"))
-        for olane, kind in zip(lanes, kinds, strict=True):
-            dims = {k: round(float(rng.uniform(*getattr(q, k))), 2) for k in ("length", "width", "height")}
-            cand = _candidates(tr, olane, dims["length"], dims["width"], q)
-            if placed and cand.size:
-                taken = np.array([o["s"] for o in placed])
-                cand = cand[_cyclic(cand[:, None] - taken[None, :], tr.length).min(axis=1) >= q.min_spacing]
-            if not cand.size:
-                break
-            curved = tr.curvature_at(cand) != 0
-            pick = cand[curved] if kind == "curve" and curved.any() else cand[~curved] if (~curved).any() else cand
-            placed.append({"s": float(pick[int(rng.integers(pick.size))]), "lane": olane, **dims})
-        if len(placed) == n_obstacles:
-            placed.sort(key=lambda o: o["s"])
-            return {"name": tr.name, "track": track_ref,
-                    "robot": {"s": q.robot_s, "lane": q.robot_lane}, "obstacles": placed}
+        placed = _slalom(rng, tr, n_obstacles, q) if q.slalom_spacing > 0 else _spread(rng, tr, lanes, q)
+        if placed is not None:
+            return _scenario_dict(tr, q, track_ref, placed)
+    what = f"a slalom {q.slalom_spacing} m apart" if q.slalom_spacing > 0 else f"{q.min_spacing} m apart"
     raise RuntimeError(f"could not place {n_obstacles} obstacles ({lane}) on the {tr.length:.1f} m course "
-                       f"{q.min_spacing} m apart in {q.max_tries} tries")
+                       f"{what} in {q.max_tries} tries")
+
+
+def random_roadside(rng: np.random.Generator, track: dict | Track, n: int, params: RoadsideParams | None = None
+                    ) -> list[dict]:
+    """n roadside objects of random kinds on both sides, each off the road (roadside_problem) and
+    `gap` clear along s of the others on its side; sorted by s."""
+    r = params or RoadsideParams()
+    tr = track if isinstance(track, Track) else parse_track(track, "<generated>")
+    placed: list[tuple[dict, float]] = []  # item and its length along s
+    kinds, sides = list(KIND_SIZES), list(SIDES)
+    for i in range(n):
+        for _ in range(r.max_tries):
+            kind = kinds[int(rng.integers(len(kinds)))]
+            item = {"s": round(float(rng.uniform(0.0, tr.length)), 2), "side": sides[i % 2],
+                    "distance": _round_to(rng.uniform(*r.distance), 0.05), "kind": kind}
+            if kind == "wall":
+                item["length"] = _round_to(rng.uniform(*r.wall_length), 0.5)
+            length = item.get("length", KIND_SIZES[kind]["length"])
+            crowded = any(o["side"] == item["side"] and float(_cyclic(o["s"] - item["s"], tr.length))
+                          < (length + olen) / 2 + r.gap for o, olen in placed)
+            if not crowded and roadside_problem(tr, parse_roadside(item, tr)) is None:
+                placed.append((item, length))
+                break
+        else:
+            raise RuntimeError(f"could not place {n} roadside objects on the {tr.length:.1f} m course "
+                               f"{r.gap} m apart in {r.max_tries} tries each")
+    return sorted((o for o, _ in placed), key=lambda o: o["s"])
 
 
 # ---------------------------------------------------------------------------------------------
@@ -409,11 +536,14 @@ def scenario_yaml(data: dict, comment: str = "") -> str:
     lines += [f"name: {data['name']}", f"track: {data['track']}", f"robot: {_flow(data['robot'])}"]
     lines += ["obstacles:"] + [f"  - {_flow(o)}" for o in data["obstacles"]] if data["obstacles"] else \
         ["obstacles: []"]
+    if data.get("roadside"):
+        lines += ["roadside:"] + [f"  - {_flow(o)}" for o in data["roadside"]]
     return "\n".join(lines) + "\n"
 
 
 def write(out_dir: str | Path, seed: int, n_obstacles: int = 5, lane: str = "right",
-          course: CourseParams | None = None, scenario: ScenarioParams | None = None) -> Path:
+          course: CourseParams | None = None, scenario: ScenarioParams | None = None, n_roadside: int = 0,
+          roadside: RoadsideParams | None = None) -> Path:
     """Writes out_dir/track.yaml and out_dir/scenario.yaml (referencing track.yaml) for `seed`;
     returns the scenario path. The same arguments always give the same files."""
     rng = np.random.default_rng(seed)
@@ -421,12 +551,17 @@ def write(out_dir: str | Path, seed: int, n_obstacles: int = 5, lane: str = "rig
     tdata = random_track(rng, course, name)
     sdata = random_scenario(rng, tdata, n_obstacles, lane, scenario)
     sdata["name"] = name
+    if n_roadside:  # drawn after the obstacles: without roadside objects the files stay as they were
+        sdata["roadside"] = random_roadside(rng, tdata, n_roadside, roadside)
     tr = parse_track(tdata, name)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     head = f"Generated by carolo_course.course_gen, seed {seed}: {tr.length:.3f} m closed course."
     (out / "track.yaml").write_text(track_yaml(tdata, head))
     path = out / "scenario.yaml"
-    path.write_text(scenario_yaml(sdata, f"Generated by carolo_course.course_gen, seed {seed}: "
-                                         f"{n_obstacles} obstacles, lane {lane}."))
+    q = scenario or ScenarioParams()
+    what = f"a slalom of {n_obstacles} obstacles {q.slalom_spacing} m apart" if q.slalom_spacing > 0 else \
+        f"{n_obstacles} obstacles, lane {lane}" + (", in and right after curves" if q.placement == "curves" else "")
+    path.write_text(scenario_yaml(sdata, f"Generated by carolo_course.course_gen, seed {seed}: {what}."
+                                  + (f" {n_roadside} roadside objects." if n_roadside else "")))
     return path

@@ -44,6 +44,7 @@ struct SlamOptions {
   int loop_closure_node_stride = 3;        // search every n-th node while mapping
   int max_loop_candidates = 2;             // submaps searched per node
   int max_loop_constraints_per_submap = 8;
+  double loop_closure_min_overlap = 0.8;   // fraction of the scan inside the submap's observed area at the estimate
   // localisation within existing submaps: a pose is covered when a finished submap has a node this close
   double coverage_radius = 0.6;        // m
   double coverage_max_angle = 0.8;     // rad

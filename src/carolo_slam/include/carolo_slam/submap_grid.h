@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +23,22 @@ struct FloatGrid {
     const int iy = static_cast<int>(std::lround((y - origin.y()) / resolution));
     if (ix < 0 || iy < 0 || ix >= width || iy >= height) return 0.0f;
     return values[static_cast<size_t>(iy) * width + ix];
+  }
+};
+
+/** A dense mask with FloatGrid's geometry (1: the sensor saw the cell). */
+struct MaskGrid {
+  double resolution = 0.05;
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> values;
+
+  bool nearest(double x, double y) const {
+    const int ix = static_cast<int>(std::lround((x - origin.x()) / resolution));
+    const int iy = static_cast<int>(std::lround((y - origin.y()) / resolution));
+    if (ix < 0 || iy < 0 || ix >= width || iy >= height) return false;
+    return values[static_cast<size_t>(iy) * width + ix] != 0;
   }
 };
 
@@ -51,12 +68,9 @@ class SubmapGrid {
    * hit-only likelihood field pulls points at the edge of the known area (the far end of the camera's view of
    * a straight line) back onto the known part, which makes the pose slip backwards along a straight.
    */
-  bool observed(const Eigen::Vector2d& point) const {
-    const int ix = static_cast<int>(std::lround((point.x() - likelihood_.origin.x()) / likelihood_.resolution));
-    const int iy = static_cast<int>(std::lround((point.y() - likelihood_.origin.y()) / likelihood_.resolution));
-    if (ix < 0 || iy < 0 || ix >= width() || iy >= height()) return false;
-    return observed_[static_cast<size_t>(iy) * width() + ix] != 0;
-  }
+  bool observed(const Eigen::Vector2d& point) const { return observed_.nearest(point.x(), point.y()); }
+  const MaskGrid& observedMask() const { return observed_; }
+  const MaskGrid& coarseObservedMask() const { return coarse_observed_; }
   /** Marks a cell hit hit_count times (used to build a submap from a saved map). */
   void insertHits(const Eigen::Vector2d& point, int hit_count);
   /** Builds the coarse (max-pooled) likelihood used by the correlative search; call when no more inserts come. */
@@ -85,7 +99,8 @@ class SubmapGrid {
   FloatGrid likelihood_;
   FloatGrid coarse_;
   std::vector<uint16_t> hits_;
-  std::vector<uint8_t> observed_;
+  MaskGrid observed_;
+  MaskGrid coarse_observed_;
 };
 
 }  // namespace carolo_slam
