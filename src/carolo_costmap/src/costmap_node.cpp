@@ -1,6 +1,7 @@
 // Runs one Costmap2DROS named "costmap" (parameters under ~costmap/), as costmap_2d's costmap_node.
 #include <carolo_costmap/costmap_2d_ros.h>
 
+#include <carolo_params/params.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -12,8 +13,7 @@ int main(int argc, char** argv) {
   try {
     costmap.reset(new carolo_costmap::Costmap2DROS("costmap", buffer));
   } catch (const std::exception& e) {
-    ROS_FATAL("costmap_node: cannot start: %s", e.what());
-    return 1;
+    return carolo_params::startupFailure(e);
   }
   ros::spin();
   return 0;

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""costmap_node stops (exit code 1) on invalid parameters with a fatal message naming the parameter.
+"""costmap_node stops (exit code 2) on invalid parameters with a fatal message naming the parameter.
 
 The test node sets each node's parameters (those under ".." one level above the costmap), runs
 costmap_node under that name and reads its output. The cases are CASES below, or the private
@@ -78,8 +78,8 @@ class TestBadParams(unittest.TestCase):
                 proc = subprocess.run(["rosrun", "carolo_costmap", "costmap_node", f"__name:={name}"],
                                       capture_output=True, text=True, timeout=TIMEOUT)
                 output = proc.stdout + proc.stderr
-                self.assertEqual(proc.returncode, 1, output)
-                self.assertIn("cannot start", output)
+                self.assertEqual(proc.returncode, 2, output)
+                self.assertIn("not starting", output)
                 self.assertIn(needle, output)
 
 

@@ -72,8 +72,7 @@ int main(int argc, char** argv) {
   try {
     node = std::make_unique<ScanShadowFilterNode>(nh, private_nh);
   } catch (const carolo_params::ParameterError& e) {
-    ROS_FATAL("scan_shadow_filter: cannot start: %s", e.what());
-    return 1;
+    return carolo_params::startupFailure(e);
   }
   ros::spin();
   return 0;

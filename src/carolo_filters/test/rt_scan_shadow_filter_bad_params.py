@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""scan_shadow_filter stops (exit code 1) on invalid parameters with a fatal message naming the parameter.
+"""scan_shadow_filter stops (exit code 2) on invalid parameters with a fatal message naming the parameter.
 
 The test node sets each node's private parameters, runs scan_shadow_filter under that name and reads
 its output.
@@ -36,8 +36,8 @@ class TestBadParams(unittest.TestCase):
                 proc = subprocess.run(["rosrun", "carolo_filters", "scan_shadow_filter", f"__name:={name}"],
                                       capture_output=True, text=True, timeout=TIMEOUT)
                 output = proc.stdout + proc.stderr
-                self.assertEqual(proc.returncode, 1, output)
-                self.assertIn("cannot start", output)
+                self.assertEqual(proc.returncode, 2, output)
+                self.assertIn("not starting", output)
                 self.assertIn(needle, output)
 
 

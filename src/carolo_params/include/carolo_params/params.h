@@ -6,7 +6,9 @@
 // range is an error that names the parameter, the value and the allowed range. Nothing falls back
 // to a default after an error: the node or plugin stops at start-up.
 
+#include <ros/console.h>
 #include <ros/node_handle.h>
+#include <ros/this_node.h>
 
 #include "carolo_params/check.h"
 
@@ -40,6 +42,13 @@ T readInRange(const ros::NodeHandle& nh, const std::string& name, const T& defau
   const T value = read(nh, name, default_value);
   checkRange(nh.resolveName(name), value, min_value, max_value);
   return value;
+}
+
+/** A node's start-up exit on a bad parameter (the same as Python's carolo_params.ros.exit_on_error):
+ *  a fatal message naming the node and the error, and the exit status 2 for main() to return. */
+inline int startupFailure(const std::exception& error) {
+  ROS_FATAL_STREAM(ros::this_node::getName() << ": " << error.what() << "; not starting");
+  return 2;
 }
 
 }  // namespace carolo_params
