@@ -34,7 +34,8 @@ target_link_libraries(carolo_teb_planner_core Ceres::ceres)
 target_compile_options(carolo_teb_planner_core PRIVATE -Wall -Wextra)
 
 # YamlParams, a parameter YAML file as a parameter source for the tests and the benchmark (the plugin
-# reads the parameter server): yaml-cpp is linked here only, its headers stay out of yaml_params.h.
+# reads the parameter server): the cores and the plugin stay free of yaml-cpp, and its headers stay out
+# of yaml_params.h.
 add_library(carolo_teb_planner_yaml src/yaml_params.cpp)
 target_link_libraries(carolo_teb_planner_yaml yaml-cpp)
 target_compile_options(carolo_teb_planner_yaml PRIVATE -Wall -Wextra)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import math
 import subprocess
 import sys
@@ -174,3 +175,144 @@ def test_min_right_radius_keeps_right_lane_obstacles_out_of_tight_curves() -> No
                     assert k <= 1 / allowed + 1e-9, (seed, o)
                 tight_by_default += o["lane"] == "right" and not allowed and k > 1 / 2.5
     assert tight_by_default > 0  # by default tight curves are not excluded (passing is possible there)
+
+
+# -- the harder cases (issue 14) ------------------------------------------------------------------
+HARD_SEEDS = range(20)
+HARD_COURSE = cg.tight_s_bends(cg.CourseParams(min_radius=1.5))
+IN_CURVES = cg.ScenarioParams(placement="curves")
+# sha256 prefixes of the files of write(seed=7, 4 obstacles, "mixed") by the generator before it had options
+PINNED_SEED_7 = {"track.yaml": "8505f24a081b0a6a", "scenario.yaml": "a1ea5bb7674b0641"}
+
+
+@pytest.fixture(scope="module")
+def hard(tmp_path_factory: pytest.TempPathFactory) -> dict[int, Scenario]:
+    root = tmp_path_factory.mktemp("hard")
+    return {seed: load_scenario(str(cg.write(root / f"seed{seed}", seed, N_OBSTACLES, "mixed", HARD_COURSE, IN_CURVES,
+                                             n_roadside=8)))
+            for seed in HARD_SEEDS}
+
+
+def test_the_defaults_still_give_the_courses_they_gave(tmp_path: Path) -> None:
+    """Pinned: the files of seed 7 (4 obstacles, mixed) as the generator wrote them before the options."""
+    path = cg.write(tmp_path, 7, 4, "mixed")
+    digest = {name: hashlib.sha256((path.parent / name).read_bytes()).hexdigest()[:16]
+              for name in ("track.yaml", "scenario.yaml")}
+    assert digest == PINNED_SEED_7
+
+
+def test_tight_courses_close_keep_apart_and_honour_the_minimum_radius(hard: dict[int, Scenario]) -> None:
+    smallest = []
+    for seed, sc in hard.items():
+        tr = sc.track
+        x, y, yaw = tr.segments[-1].end
+        assert math.hypot(x, y) < 1e-6 and abs(math.remainder(yaw, 2 * math.pi)) < 1e-9, seed
+        radii = [1 / abs(seg.curvature) for seg in tr.segments if seg.curvature]
+        assert min(radii) >= 1.5 - 1e-9, (seed, radii)
+        smallest.append(min(radii))
+        assert border_min_distance(tr, FAR_DS) >= tr.lane_width, seed
+        assert cg.course_problems(tr, HARD_COURSE) == [], seed
+    assert smallest.count(1.5) >= 3  # the option reaches its limit, not only the old 2 m
+
+
+def test_tight_s_bends_have_no_straight_between_their_curves(hard: dict[int, Scenario]) -> None:
+    for seed, sc in hard.items():
+        k = [seg.curvature for seg in sc.track.segments]
+        turn = np.sign(sum(seg.curvature * seg.length for seg in sc.track.segments))
+        counter = [i for i, c in enumerate(k) if c * turn < 0]
+        assert counter, seed
+        for i in counter:  # a curve against the loop's direction follows a curve with the loop, directly
+            assert k[i - 1] * turn > 0, (seed, k)
+
+
+def in_curve(tr: Track, s: float) -> bool:
+    return tr.curvature_at(s)[0] != 0
+
+
+def right_after_curve(tr: Track, s: float, length: float, window: float) -> bool:
+    """The footprint on a straight, a curve at most `window` behind its rear edge (sampled 1 cm)."""
+    on_straight = not np.any(tr.curvature_at(np.linspace(s - length / 2, s + length / 2, 50)))
+    return on_straight and bool(np.any(tr.curvature_at(s - length / 2 - np.arange(0.0, window + 1e-9, 0.01))))
+
+
+def test_obstacles_in_curves_are_in_or_right_after_curves(hard: dict[int, Scenario]) -> None:
+    for seed, sc in hard.items():
+        tr = sc.track
+        kinds = []
+        for o in sc.obstacles:
+            kinds.append("in" if in_curve(tr, o.s) else "after" if right_after_curve(tr, o.s, o.length, 1.0) else "")
+            _, off = tr.project(o.corners()[:, 0], o.corners()[:, 1])
+            inner, outer = sorted((0.0, tr.lane_offset(o.lane) * 2))
+            assert np.all((off > inner) & (off < outer)), (seed, o)  # inside its lane
+        assert set(kinds) == {"in", "after"}, (seed, kinds)
+        s = np.array([o.s for o in sc.obstacles])
+        assert cyclic(s[:, None] - s[None, :], tr.length)[~np.eye(len(s), dtype=bool)].min() >= 4.0 - 1e-9
+
+
+@pytest.mark.parametrize("course", [cg.CourseParams(), HARD_COURSE], ids=["default", "tight"])
+def test_slalom_obstacles_alternate_lanes_at_the_spacing(course: cg.CourseParams) -> None:
+    q = cg.ScenarioParams(slalom_spacing=3.0)
+    for seed in range(8):
+        rng = np.random.default_rng(seed)
+        track = cg.random_track(rng, course)
+        tr = parse_track(track, "t")
+        obs = cg.random_scenario(rng, track, 5, "right", q)["obstacles"]
+        assert [o["lane"] for o in obs] == ["right", "left", "right", "left", "right"], seed
+        assert np.diff([o["s"] for o in obs]) == pytest.approx([3.0] * 4), seed
+        for o in obs:
+            assert cg.passable(tr, o["s"], o["lane"], o["length"], o["width"], q), (seed, o)
+            assert 3.0 - o["length"] / 2 <= o["s"] <= tr.length - 1.0 - o["length"] / 2, (seed, o)
+    spaced = cg.random_scenario(np.random.default_rng(0), load_track("default"), 4, params=cg.ScenarioParams(
+        slalom_spacing=3.52))["obstacles"]
+    assert np.diff([o["s"] for o in spaced]) == pytest.approx([3.55] * 3)  # rounded up to the 5 cm grid
+
+
+def test_generated_roadside_objects_stand_off_the_road_on_both_sides(hard: dict[int, Scenario]) -> None:
+    for seed, sc in hard.items():
+        tr = sc.track
+        assert len(sc.roadside) == 8 and {o.side for o in sc.roadside} == {"right", "left"}, seed
+        pts = np.vstack([b.corners() for o in sc.roadside for b in o.blocks])
+        _, off = tr.project(pts[:, 0], pts[:, 1])  # the loader checked the outlines; here the corners
+        assert np.abs(off).min() >= tr.lane_width + tr.marking_width / 2, seed
+
+
+def test_harder_options_refuse_what_they_cannot_do() -> None:
+    track = cg.random_track(np.random.default_rng(1))
+    with pytest.raises(ValueError, match="placement must be one of"):
+        cg.random_scenario(np.random.default_rng(1), track, 3, params=cg.ScenarioParams(placement="everywhere"))
+    with pytest.raises(ValueError, match="a slalom needs"):
+        cg.random_scenario(np.random.default_rng(1), track, 3, params=cg.ScenarioParams(slalom_spacing=3.0,
+                                                                                        placement="curves"))
+    with pytest.raises(RuntimeError, match="a slalom 30.0 m apart"):
+        cg.random_scenario(np.random.default_rng(1), track, 5, params=cg.ScenarioParams(slalom_spacing=30.0,
+                                                                                        max_tries=3))
+
+
+def test_the_script_takes_the_harder_options(tmp_path: Path) -> None:
+    out = subprocess.run([sys.executable, str(SCRIPT), "--seed", "5", "--obstacles", "4", "--min-radius", "1.5",
+                          "--s-bends", "tight", "--slalom", "--slalom-spacing", "3.5", "--roadside", "6",
+                          "--out", str(tmp_path / "s5")], capture_output=True, text=True, check=True)
+    sc = load_scenario(out.stdout.strip())
+    assert [o.lane for o in sc.obstacles] == ["right", "left", "right", "left"] and len(sc.roadside) == 6
+    assert min(1 / abs(seg.curvature) for seg in sc.track.segments if seg.curvature) >= 1.5
+    bad = subprocess.run([sys.executable, str(SCRIPT), "--slalom", "--obstacles-in-curves", "--out", str(tmp_path)],
+                         capture_output=True, text=True)
+    assert bad.returncode == 2 and "not allowed with" in bad.stderr
+
+
+def test_the_shipped_slalom_and_tight_scenarios() -> None:
+    slalom = load_scenario("slalom")
+    s = [o.s for o in slalom.obstacles]
+    assert len(s) >= 4 and min(np.diff(s)) >= 3.0
+    assert [o.lane for o in slalom.obstacles] == ["right", "left"] * (len(s) // 2) + ["right"] * (len(s) % 2)
+    tight = load_scenario("tight")
+    tr = tight.track
+    radii = [1 / abs(seg.curvature) for seg in tr.segments if seg.curvature]
+    assert min(radii) == pytest.approx(1.5) and border_min_distance(tr, FAR_DS) >= tr.lane_width
+    k = [seg.curvature for seg in tr.segments]
+    assert any(a * b < 0 for a, b in zip(k, k[1:], strict=False))  # an S-bend without a straight
+    where = [in_curve(tr, o.s) or right_after_curve(tr, o.s, o.length, 1.0) for o in tight.obstacles]
+    assert all(where) and any(in_curve(tr, o.s) for o in tight.obstacles)
+    q = cg.ScenarioParams()
+    for sc in (slalom, tight):
+        assert all(cg.passable(sc.track, o.s, o.lane, o.length, o.width, q) for o in sc.obstacles), sc.name

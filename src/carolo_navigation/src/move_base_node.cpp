@@ -1,5 +1,6 @@
 #include <exception>
 
+#include <carolo_params/params.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_listener.h>
 
@@ -12,6 +13,9 @@ int main(int argc, char** argv) {
   try {
     carolo_navigation::MoveBase move_base(buffer);
     ros::spin();
+  } catch (const carolo_params::ParameterError& e) {
+    // The navigator's, its costmaps' and its plugins' parameters: the workspace's start-up exit.
+    return carolo_params::startupFailure(e);
   } catch (const std::exception& e) {
     ROS_FATAL("move_base: %s", e.what());
     return 1;

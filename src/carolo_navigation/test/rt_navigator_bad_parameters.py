@@ -2,8 +2,9 @@
 """A bad navigator parameter stops move_base at start-up with an error naming it.
 
 Each case sets one bad value below a node name of its own, starts the move_base binary under that
-name and expects it to exit with status 1 within the time limit, its error naming the parameter's
-full name and, for a number, the value and the allowed range (README, "Parameters").
+name and expects it to exit with the workspace's start-up status (2, carolo_params::startupFailure)
+within the time limit, its error naming the parameter's full name and, for a number, the value and
+the allowed range (README, "Parameters").
 """
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ import rospy
 import rostest
 from roslib.packages import find_node
 
+STARTUP_FAILURE = 2  # carolo_params::startupFailure's exit status
 START_TIMEOUT = 30.0  # s; the parameters are read before any costmap or plugin starts
 
 # (node name, parameter, value, texts the error must contain)
@@ -46,7 +48,7 @@ class BadParameterTest(unittest.TestCase):
             output = run.stdout + run.stderr
             fatal = [line for line in output.splitlines() if "FATAL" in line]
             print(f"{name} = {value!r}: exit status {run.returncode}, {fatal}", flush=True)
-            if run.returncode != 1:
+            if run.returncode != STARTUP_FAILURE:
                 problems.append(f"{name} = {value!r}: exit status {run.returncode}")
             missing = [text for text in expected if text not in output]
             problems += [f"{name} = {value!r}: the error does not say {text!r}" for text in missing]

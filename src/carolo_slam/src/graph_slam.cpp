@@ -185,7 +185,6 @@ bool GraphSlam::relocalize(int submap_index, const std::vector<Eigen::Vector2d>&
   for (const auto& p : points) overlapping += submap.grid->observed(initial * p);
   if (overlapping < options_.loop_closure_min_overlap * points.size()) return false;
   const SearchResult search = correlative_matcher_.search(*submap.grid, points, initial);
-  fprintf(stderr, "DEBUG reloc submap %d around %.3f %.3f %.3f -> found %d amb %d score %.3f runner %.3f pose %.3f %.3f %.3f\n", submap_index, around.x, around.y, around.theta, search.found, search.ambiguous, search.score, search.runner_up_score, (submap.pose*search.pose).x, (submap.pose*search.pose).y, (submap.pose*search.pose).theta);
   if (!search.found) return false;
   std::vector<Eigen::Vector2d> matching;
   for (const auto& p : voxelFilter(points, options_.voxel_filter_size, options_.max_matching_points)) {
@@ -207,7 +206,9 @@ bool GraphSlam::searchLoopClosures(int node_index, const std::vector<Eigen::Vect
   std::vector<Candidate> candidates;
   for (size_t s = 0; s < submaps_.size(); ++s) {
     const Submap& submap = submaps_[s];
-    if (!submap.finished || submap.nodes.empty() || submap.num_loop_constraints >= options_.max_loop_constraints_per_submap) continue;
+    if (!submap.finished || submap.nodes.empty() ||
+        submap.num_loop_constraints >= options_.max_loop_constraints_per_submap)
+      continue;
     if (node_index - submap.nodes.back() <= options_.num_range_data) continue;
     double nearest = std::numeric_limits<double>::max();
     for (int n : submap.nodes) {
@@ -218,7 +219,8 @@ bool GraphSlam::searchLoopClosures(int node_index, const std::vector<Eigen::Vect
   }
   std::sort(candidates.begin(), candidates.end(),
             [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
-  if (static_cast<int>(candidates.size()) > options_.max_loop_candidates) candidates.resize(options_.max_loop_candidates);
+  if (static_cast<int>(candidates.size()) > options_.max_loop_candidates)
+    candidates.resize(options_.max_loop_candidates);
   bool closed = false;
   for (const auto& candidate : candidates) {
     Submap& submap = submaps_[candidate.submap];
@@ -332,8 +334,7 @@ ScanResult GraphSlam::addScan(double stamp, const Pose2D& odom_pose, const std::
       tracked_submap_ = target;
     }
   }
-  if (mode_ == SlamMode::kMapping && !active_submaps_.empty() &&
-      submaps_[active_submaps_.front()].num_inserted >= 3) {
+  if (mode_ == SlamMode::kMapping && !active_submaps_.empty() && submaps_[active_submaps_.front()].num_inserted >= 3) {
     target = active_submaps_.front();
   }
 
@@ -363,10 +364,9 @@ ScanResult GraphSlam::addScan(double stamp, const Pose2D& odom_pose, const std::
     for (const auto& p : matching_points) {
       if (submap.grid->observed(start * p)) known_area_points.push_back(p);
     }
-    const MatchResult match =
-        known_area_points.size() >= static_cast<size_t>(options_.min_matching_points)
-            ? tracking_matcher_.match(submap.grid->likelihood(), known_area_points, start, start)
-            : MatchResult();
+    const MatchResult match = known_area_points.size() >= static_cast<size_t>(options_.min_matching_points)
+                                  ? tracking_matcher_.match(submap.grid->likelihood(), known_area_points, start, start)
+                                  : MatchResult();
     const Pose2D matched = submap.pose * match.pose;
     result.score = match.score;
     result.degeneracy = match.degeneracy;
@@ -379,21 +379,23 @@ ScanResult GraphSlam::addScan(double stamp, const Pose2D& odom_pose, const std::
       pose = matched;
       result.matched = true;
       Eigen::Matrix3d information = match.information;
-      information.diagonal() += Eigen::Vector3d(options_.ceres_scan_matcher.translation_weight,
-                                                options_.ceres_scan_matcher.translation_weight,
-                                                options_.ceres_scan_matcher.rotation_weight)
-                                    .array()
-                                    .square()
-                                    .matrix();
+      information.diagonal() +=
+          Eigen::Vector3d(options_.ceres_scan_matcher.translation_weight,
+                          options_.ceres_scan_matcher.translation_weight, options_.ceres_scan_matcher.rotation_weight)
+              .array()
+              .square()
+              .matrix();
       // Heuristic scale: a perfect match (score 1) gives the floor, a marginal one a few centimetres.
       last_covariance_ = information.inverse() * std::max(1e-3, 1.0 - match.score);
-      for (int i = 0; i < 3; ++i) last_covariance_(i, i) = std::clamp(last_covariance_(i, i), kMinVariance, kMaxVariance);
+      for (int i = 0; i < 3; ++i)
+        last_covariance_(i, i) = std::clamp(last_covariance_(i, i), kMinVariance, kMaxVariance);
     }
   }
   if (!result.matched) {
     pose = result.relocalized ? pose : prior;
     ++poor_scans_;
-    for (int i = 0; i < 3; ++i) last_covariance_(i, i) = std::min(kMaxVariance, last_covariance_(i, i) + kPriorVarianceGrowth);
+    for (int i = 0; i < 3; ++i)
+      last_covariance_(i, i) = std::min(kMaxVariance, last_covariance_(i, i) + kPriorVarianceGrowth);
   } else {
     poor_scans_ = 0;
   }
@@ -472,8 +474,7 @@ OptimizationSummary GraphSlam::runOptimization() {
   }
   ++num_optimizations_;
   ++map_version_;
-  last_optimization_ms_ =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  last_optimization_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }
 
@@ -509,7 +510,8 @@ OccupancyMap GraphSlam::buildMap() const {
   for (const auto& p : occupied) {
     const int ix = static_cast<int>(std::floor((p.x() - map.origin_x) / res));
     const int iy = static_cast<int>(std::floor((p.y() - map.origin_y) / res));
-    if (ix >= 0 && iy >= 0 && ix < map.width && iy < map.height) map.data[static_cast<size_t>(iy) * map.width + ix] = 100;
+    if (ix >= 0 && iy >= 0 && ix < map.width && iy < map.height)
+      map.data[static_cast<size_t>(iy) * map.width + ix] = 100;
   }
   return map;
 }

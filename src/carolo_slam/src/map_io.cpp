@@ -56,7 +56,8 @@ bool saveMap(const OccupancyMap& map, const std::string& base_path, std::string*
   for (int iy = map.height - 1; iy >= 0; --iy) {
     for (int ix = 0; ix < map.width; ++ix) {
       const int8_t value = map.data[static_cast<size_t>(iy) * map.width + ix];
-      const unsigned char pixel = value < 0 ? 205 : (value >= kOccupiedThreshold * 100 ? 0 : (value <= kFreeThreshold * 100 ? 254 : 205));
+      const unsigned char pixel =
+          value < 0 ? 205 : (value >= kOccupiedThreshold * 100 ? 0 : (value <= kFreeThreshold * 100 ? 254 : 205));
       pgm.put(static_cast<char>(pixel));
     }
   }

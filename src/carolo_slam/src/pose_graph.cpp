@@ -44,8 +44,8 @@ OptimizationSummary optimizePoseGraph(const PoseGraphOptions& options, PoseGraph
     double* to = nodes.at(c.to).data();
     ceres::LossFunction* loss =
         c.kind == Constraint::Kind::kLoopClosure ? new ceres::HuberLoss(options.huber_scale) : nullptr;
-    ceres_problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<RelativePoseCost, 3, 3, 3>(new RelativePoseCost(c)), loss, from, to);
+    ceres_problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RelativePoseCost, 3, 3, 3>(new RelativePoseCost(c)),
+                                   loss, from, to);
   }
   if (ceres_problem.HasParameterBlock(submaps[0].data())) ceres_problem.SetParameterBlockConstant(submaps[0].data());
   ceres::Solver::Options solver_options;

@@ -21,20 +21,6 @@ double scoreAt(const FloatGrid& grid, const std::vector<Eigen::Vector2d>& points
   return sum / static_cast<double>(points.size());
 }
 
-double overlapScoreAt(const FloatGrid& grid, const MaskGrid& observed, const std::vector<Eigen::Vector2d>& points,
-                      const Pose2D& pose, double min_overlap) {
-  double sum = 0.0;
-  size_t count = 0;
-  for (const auto& p : points) {
-    const Eigen::Vector2d q = pose * p;
-    if (!observed.nearest(q.x(), q.y())) continue;
-    sum += grid.nearest(q.x(), q.y());
-    ++count;
-  }
-  if (count == 0 || count < min_overlap * points.size()) return 0.0;
-  return sum / static_cast<double>(count);
-}
-
 std::vector<Eigen::Vector2d> voxelFilter(const std::vector<Eigen::Vector2d>& points, double voxel_size,
                                          size_t max_points) {
   std::vector<Eigen::Vector2d> kept;
@@ -172,6 +158,12 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
   const MaskGrid& coarse_observed = grid.coarseObservedMask();
   if (points.empty() || coarse.width == 0) return result;
   const double min_count = options_.min_overlap * points.size();
+  // Points where the submap has not looked count as neutral: neither rewarded (a pose is not better for
+  // overlapping more) nor ignored (a pose is not better for hiding its badly fitting points outside).
+  const double unobserved_value = options_.unobserved_score;
+  auto blend = [&](double sum, size_t count) {
+    return (sum + unobserved_value * static_cast<double>(points.size() - count)) / static_cast<double>(points.size());
+  };
   double max_range = 0.1;
   for (const auto& p : points) max_range = std::max(max_range, p.norm());
   // Angular step: the farthest point moves about one coarse cell.
@@ -201,7 +193,7 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
           ++count;
         }
         if (count == 0 || count < min_count) continue;
-        coarse_candidates.push_back({Pose2D(tx, ty, normalizeAngle(theta)), sum / count});
+        coarse_candidates.push_back({Pose2D(tx, ty, normalizeAngle(theta)), blend(sum, count)});
       }
     }
   }
@@ -230,7 +222,7 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
             ++count;
           }
           if (count == 0 || count < min_count) continue;
-          const double score = sum / count;
+          const double score = blend(sum, count);
           if (score > best.score) best = {Pose2D(tx, ty, normalizeAngle(rotation.theta)), score};
         }
       }
@@ -242,16 +234,17 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
   for (const auto& candidate : coarse_candidates) {
     if (refined.size() >= 3) break;
     bool duplicate = false;
-    for (const auto& r : refined) duplicate |= translationDistance(r.pose, candidate.pose) < coarse_step * 1.5 &&
-                                               angleDistance(r.pose, candidate.pose) < angle_step * 1.5;
+    for (const auto& r : refined)
+      duplicate |= translationDistance(r.pose, candidate.pose) < coarse_step * 1.5 &&
+                   angleDistance(r.pose, candidate.pose) < angle_step * 1.5;
     if (!duplicate) refined.push_back(refine(candidate.pose));
   }
   if (refined.empty()) return result;
   refined.erase(std::remove_if(refined.begin(), refined.end(), [](const Candidate& c) { return c.score < 0.0; }),
                 refined.end());
   if (refined.empty()) return result;
-  const Candidate best =
-      *std::max_element(refined.begin(), refined.end(), [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+  const Candidate best = *std::max_element(refined.begin(), refined.end(),
+                                           [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
   result.pose = best.pose;
   result.score = best.score;
   // The runner-up: the best of a few distinct coarse candidates at clearly different places, refined (along a

@@ -62,7 +62,8 @@ void SubmapGrid::stamp(int kx, int ky, int hit_increment) {
   const int size = 2 * kernel_radius_ + 1;
   const int cx = kx - min_kx_, cy = ky - min_ky_;
   const size_t center = static_cast<size_t>(cy) * likelihood_.width + cx;
-  hits_[center] = static_cast<uint16_t>(std::min<int>(std::numeric_limits<uint16_t>::max(), hits_[center] + hit_increment));
+  hits_[center] =
+      static_cast<uint16_t>(std::min<int>(std::numeric_limits<uint16_t>::max(), hits_[center] + hit_increment));
   for (int dy = -kernel_radius_; dy <= kernel_radius_; ++dy) {
     float* row = &likelihood_.values[static_cast<size_t>(cy + dy) * likelihood_.width + cx];
     const float* kernel_row = &kernel_[static_cast<size_t>(dy + kernel_radius_) * size + kernel_radius_];
@@ -124,7 +125,9 @@ void SubmapGrid::markObserved(const std::vector<Eigen::Vector2d>& points, const 
   }
 }
 
-void SubmapGrid::markAllObserved() { std::fill(observed_.values.begin(), observed_.values.end(), 1); }
+void SubmapGrid::markAllObserved() {
+  std::fill(observed_.values.begin(), observed_.values.end(), 1);
+}
 
 void SubmapGrid::insertHits(const Eigen::Vector2d& point, int hit_count) {
   const double res = likelihood_.resolution;
@@ -150,8 +153,10 @@ void SubmapGrid::buildCoarse(int pool_factor) {
     for (int cx = 0; cx < coarse_.width; ++cx) {
       float best = 0.0f;
       uint8_t seen = 0;
-      const int fy0 = std::max(0, cy * pool_factor - pool_factor), fy1 = std::min(height(), cy * pool_factor + pool_factor + 1);
-      const int fx0 = std::max(0, cx * pool_factor - pool_factor), fx1 = std::min(width(), cx * pool_factor + pool_factor + 1);
+      const int fy0 = std::max(0, cy * pool_factor - pool_factor),
+                fy1 = std::min(height(), cy * pool_factor + pool_factor + 1);
+      const int fx0 = std::max(0, cx * pool_factor - pool_factor),
+                fx1 = std::min(width(), cx * pool_factor + pool_factor + 1);
       for (int fy = fy0; fy < fy1; ++fy) {
         const float* row = &likelihood_.values[static_cast<size_t>(fy) * width()];
         const uint8_t* seen_row = &observed_.values[static_cast<size_t>(fy) * width()];

@@ -32,7 +32,8 @@ TEST(MapIo, RoundTripKeepsCellsResolutionAndOrigin) {
   ASSERT_TRUE(saveMap(map, base, &error)) << error;
   std::ifstream yaml(base + ".yaml");
   const std::string text((std::istreambuf_iterator<char>(yaml)), std::istreambuf_iterator<char>());
-  for (const char* key : {"image:", "resolution:", "origin:", "negate: 0", "occupied_thresh: 0.65", "free_thresh: 0.196"}) {
+  for (const char* key :
+       {"image:", "resolution:", "origin:", "negate: 0", "occupied_thresh: 0.65", "free_thresh: 0.196"}) {
     EXPECT_NE(text.find(key), std::string::npos) << key;
   }
   OccupancyMap loaded;

@@ -113,19 +113,21 @@ Value resolve(const YAML::Node& node) {
     v.type = Value::Type::kString;
   } else if (is(kBool, "bool")) {
     checked(kBool, Value::Type::kBool);
-    v.b = v.text[0] == 'y' || v.text[0] == 'Y' || v.text[0] == 't' || v.text[0] == 'T' || v.text == "on" ||
-          v.text == "On" || v.text == "ON";
+    v.b = v.text == "yes" || v.text == "Yes" || v.text == "YES" || v.text == "true" || v.text == "True" ||
+          v.text == "TRUE" || v.text == "on" || v.text == "On" || v.text == "ON";
   } else if (is(kFloat, "float")) {
     checked(kFloat, Value::Type::kDouble);  // !!float on an int's text is a float in PyYAML; rare, rejected
-    v.d = constructFloat(v.text);
+    if (v.type == Value::Type::kDouble) v.d = constructFloat(v.text);
   } else if (is(kInt, "int")) {
     checked(kInt, Value::Type::kInt);
-    const double value = constructInt(v.text);
-    // XML-RPC, rosparam's transport, has 32-bit ints only: a larger one never reaches a node.
-    if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max())
-      v.type = Value::Type::kOutOfRange;
-    v.i = v.type == Value::Type::kInt ? static_cast<int>(value) : 0;
-    v.d = value;
+    if (v.type == Value::Type::kInt) {
+      v.d = constructInt(v.text);
+      // XML-RPC, rosparam's transport, has 32-bit ints only: a larger one never reaches a node.
+      if (v.d < std::numeric_limits<int>::min() || v.d > std::numeric_limits<int>::max())
+        v.type = Value::Type::kOutOfRange;
+      else
+        v.i = static_cast<int>(v.d);
+    }
   } else if (is(kNull, "null")) {
     checked(kNull, Value::Type::kNull);
   } else if (tag == "?") {
@@ -140,7 +142,7 @@ Value resolve(const YAML::Node& node) {
 std::string describe(const Value& v) {
   switch (v.type) {
     case Value::Type::kNull:
-      return "an empty value (null)";
+      return "null (an empty value or ~)";
     case Value::Type::kBool:
       return std::string("the bool ") + (v.b ? "true" : "false");
     case Value::Type::kInt:

@@ -55,7 +55,7 @@ def roadside_defaults(kind: str) -> dict[str, Any]:
     """The schema's defaults of an object of this kind (side, distance and its sizes)."""
     out = {k: p["default"] for k, p in ROADSIDE_SCHEMA["properties"].items() if "default" in p}
     for rule in ROADSIDE_SCHEMA["allOf"]:
-        if rule["if"].get("properties", {}).get("kind", {}).get("const") == kind:
+        if rule["if"]["properties"]["kind"]["const"] == kind:
             out.update({k: p["default"] for k, p in rule["then"]["properties"].items()})
     return out
 

@@ -1,8 +1,8 @@
 #ifndef CAROLO_SLAM_CLOUD_CONVERSION_H_
 #define CAROLO_SLAM_CLOUD_CONVERSION_H_
 
-#include <Eigen/Geometry>
 #include <sensor_msgs/PointCloud2.h>
+#include <Eigen/Geometry>
 
 #include <string>
 #include <vector>

@@ -19,7 +19,7 @@ namespace carolo_slam {
 struct SlamOptions {
   // submaps
   double resolution = 0.025;       // m per cell; road markings are 2-5 cm wide
-  double likelihood_sigma = 0.04;  // m, width of the likelihood field around each hit (the matcher's basin)
+  double likelihood_sigma = 0.03;  // m, width of the likelihood field around each hit (the matcher's basin)
   int num_range_data = 60;         // nodes inserted per submap; two submaps are active, overlapping by half
   // range data
   double min_range = 0.05;          // m, points closer to the robot are dropped
@@ -33,10 +33,10 @@ struct SlamOptions {
   double motion_filter_max_time = 5.0;      // s
   // tracking
   CeresMatcherOptions ceres_scan_matcher;
-  double min_match_score = 0.35;          // a match scoring less keeps the odometry prior
-  double max_correction_distance = 0.3;   // m, a match moving the prior farther is refused
-  double max_correction_angle = 0.25;     // rad
-  int relocalize_after_poor_scans = 10;   // in localisation: a correlative search after this many poor scans
+  double min_match_score = 0.35;         // a match scoring less keeps the odometry prior
+  double max_correction_distance = 0.3;  // m, a match moving the prior farther is refused
+  double max_correction_angle = 0.25;    // rad
+  int relocalize_after_poor_scans = 10;  // in localisation: a correlative search after this many poor scans
   // loop closure (constraint builder)
   CorrelativeMatcherOptions constraint_builder;
   double loop_closure_max_distance = 1.5;  // m, finished submaps with a node this close are searched
@@ -44,10 +44,10 @@ struct SlamOptions {
   int loop_closure_node_stride = 3;        // search every n-th node while mapping
   int max_loop_candidates = 2;             // submaps searched per node
   int max_loop_constraints_per_submap = 8;
-  double loop_closure_min_overlap = 0.8;   // fraction of the scan inside the submap's observed area at the estimate
+  double loop_closure_min_overlap = 0.8;  // fraction of the scan inside the submap's observed area at the estimate
   // localisation within existing submaps: a pose is covered when a finished submap has a node this close
-  double coverage_radius = 0.6;        // m
-  double coverage_max_angle = 0.8;     // rad
+  double coverage_radius = 0.6;                // m
+  double coverage_max_angle = 0.8;             // rad
   int covered_nodes_before_localization = 60;  // covered nodes without a loop closure that still switch
   // pose graph weights (1 / standard deviation, in 1/m and 1/rad)
   double intra_submap_translation_weight = 30.0;
@@ -66,12 +66,12 @@ enum class SlamMode { kMapping, kLocalization };
 
 /** What happened with one scan. */
 struct ScanResult {
-  Pose2D pose;                                           // robot in the map frame
+  Pose2D pose;                                               // robot in the map frame
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  // x, y, theta
-  bool matched = false;      // the pose is the match (else the odometry prior)
-  double score = 0.0;        // tracking match score, in [0, 1]
-  double degeneracy = 0.0;   // 0: the match held only along one direction (a straight), 1: well conditioned
-  int num_points = 0;        // points after the range filter
+  bool matched = false;                                      // the pose is the match (else the odometry prior)
+  double score = 0.0;                                        // tracking match score, in [0, 1]
+  double degeneracy = 0.0;  // 0: the match held only along one direction (a straight), 1: well conditioned
+  int num_points = 0;       // points after the range filter
   bool node_added = false;
   bool loop_closed = false;
   bool relocalized = false;
@@ -158,7 +158,8 @@ class GraphSlam {
   int createSubmap(const Pose2D& pose);
   void finishSubmap(int index);
   int addNode(double stamp, const Pose2D& pose, const Pose2D& odom, const std::vector<Eigen::Vector2d>& points);
-  bool searchLoopClosures(int node, const std::vector<Eigen::Vector2d>& points, int* closed_submap, Pose2D* closed_pose);
+  bool searchLoopClosures(int node, const std::vector<Eigen::Vector2d>& points, int* closed_submap,
+                          Pose2D* closed_pose);
   int nearestCoveringNode(const Pose2D& pose, double radius, bool old_only, int current_node) const;
   int trackingSubmapFor(const Pose2D& pose) const;
   void switchToLocalization(int tracked_submap);

@@ -37,10 +37,14 @@ struct Pose2D {
 };
 
 /** Distance between the origins of two poses. */
-inline double translationDistance(const Pose2D& a, const Pose2D& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+inline double translationDistance(const Pose2D& a, const Pose2D& b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
 /** Absolute heading difference, in [0, pi]. */
-inline double angleDistance(const Pose2D& a, const Pose2D& b) { return std::abs(normalizeAngle(a.theta - b.theta)); }
+inline double angleDistance(const Pose2D& a, const Pose2D& b) {
+  return std::abs(normalizeAngle(a.theta - b.theta));
+}
 
 }  // namespace carolo_slam
 

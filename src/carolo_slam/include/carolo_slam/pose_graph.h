@@ -27,7 +27,7 @@ struct PoseGraphProblem {
 };
 
 struct PoseGraphOptions {
-  double huber_scale = 1.0;  // robust loss on loop closures (in weighted residual units)
+  double huber_scale = 10.0;  // robust loss on loop closures (weighted residual units: 10 = 0.33 m at weight 30)
   int max_num_iterations = 30;
 };
 

@@ -13,20 +13,13 @@ namespace carolo_slam {
 /** Mean likelihood of the points (robot frame) placed at pose in the grid (nearest cell); in [0, 1]. */
 double scoreAt(const FloatGrid& grid, const std::vector<Eigen::Vector2d>& points, const Pose2D& pose);
 
-/**
- * Mean likelihood of the points that fall where the submap has looked (the others say nothing about the
- * pose); 0 when fewer than min_overlap of the points do.
- */
-double overlapScoreAt(const FloatGrid& grid, const MaskGrid& observed, const std::vector<Eigen::Vector2d>& points,
-                      const Pose2D& pose, double min_overlap);
-
 /** Keeps one point per voxel_size square cell (the first seen), then at most max_points spread evenly. */
 std::vector<Eigen::Vector2d> voxelFilter(const std::vector<Eigen::Vector2d>& points, double voxel_size,
                                          size_t max_points);
 
 struct CeresMatcherOptions {
   double occupied_space_weight = 1.0;  // weight of the likelihood term (for the mean over the points)
-  double translation_weight = 0.3;     // pull towards the prior's translation, 1/m
+  double translation_weight = 2.0;     // pull towards the prior's translation, 1/m
   double rotation_weight = 1.0;        // pull towards the prior's heading, 1/rad
   int max_num_iterations = 15;
 };
@@ -62,6 +55,7 @@ struct CorrelativeMatcherOptions {
   double ambiguity_distance = 0.3;      // m: candidates farther apart than this are different places
   double ambiguity_ratio = 0.93;        // a different place scoring >= ratio * best makes the match ambiguous
   double min_overlap = 0.5;             // fraction of the points that must fall where the submap has looked
+  double unobserved_score = 0.5;        // score of a point where the submap has not looked
   size_t max_points = 250;
 };
 
@@ -83,8 +77,7 @@ class CorrelativeScanMatcher {
  public:
   explicit CorrelativeScanMatcher(const CorrelativeMatcherOptions& options) : options_(options) {}
   /** grid must have its coarse layer built (SubmapGrid::buildCoarse). */
-  SearchResult search(const SubmapGrid& grid, const std::vector<Eigen::Vector2d>& points,
-                      const Pose2D& initial) const;
+  SearchResult search(const SubmapGrid& grid, const std::vector<Eigen::Vector2d>& points, const Pose2D& initial) const;
 
  private:
   CorrelativeMatcherOptions options_;
