@@ -27,6 +27,7 @@ CONFIG_RESOURCE = re.compile(r"\$\(find carolo_bringup\)/config/")
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([A-Za-z0-9_]+)/', re.M)
 LAUNCH_PKG = re.compile(r'\bpkg="([A-Za-z0-9_]+)"')
 LAUNCH_FIND = re.compile(r"\$\(find ([A-Za-z0-9_]+)\)")
+XML_COMMENT = re.compile(r"<!--.*?-->", re.S)
 
 
 @dataclass
@@ -84,7 +85,9 @@ def uses_of(path: Path) -> set[str]:
     if path.suffix in (".h", ".hpp", ".cpp", ".cc"):
         return set(INCLUDE.findall(path.read_text()))
     if path.suffix in (".launch", ".test", ".xml") and path.name != "package.xml":
-        text = CONFIG_RESOURCE.sub("", path.read_text()) if path.suffix == ".test" else path.read_text()
+        text = XML_COMMENT.sub("", path.read_text())
+        if path.suffix == ".test":
+            text = CONFIG_RESOURCE.sub("", text)
         return set(LAUNCH_PKG.findall(text)) | set(LAUNCH_FIND.findall(text))
     if path.suffix == ".cfg" or is_python(path):
         return python_imports(path)
@@ -167,6 +170,8 @@ def test_an_undeclared_import_is_found(tmp_path: Path) -> None:
     (tmp_path / "test").mkdir()
     (tmp_path / "test" / "x.test").write_text('<launch><node pkg="carolo_eval" type="t"/>'
                                              '<rosparam file="$(find carolo_bringup)/config/a.yaml"/></launch>')
+    (tmp_path / "launch").mkdir()
+    (tmp_path / "launch" / "a.launch").write_text('<launch><!-- e.g. $(find carolo_sim)/x --></launch>')
     fake = {"fake": Package("fake", tmp_path, run={"rospy"}, test={"rostest"})}
     problems = undeclared(fake, {"carolo_sim", "carolo_eval", "carolo_bringup", "rospy", "rostest"})
     assert len(problems) == 2 and "'carolo_sim'" in problems[0] and "'carolo_eval'" in problems[1], problems

@@ -16,6 +16,7 @@
   <exec_depend>carolo_course</exec_depend>
   <exec_depend>carolo_params</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosgraph</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-yaml</test_depend>

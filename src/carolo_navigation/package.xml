@@ -37,4 +37,10 @@
   <test_depend>carolo_msgs</test_depend>
   <test_depend>carolo_course</test_depend>
   <test_depend>python3-numpy</test_depend>
+  <test_depend>carolo_sim</test_depend>
+  <test_depend>carolo_localization</test_depend>
+  <test_depend>carolo_filters</test_depend>
+  <test_depend>carolo_description</test_depend>
+  <test_depend>carolo_testing</test_depend>
+  <test_depend>roslib</test_depend>
 </package>

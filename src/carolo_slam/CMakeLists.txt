@@ -48,6 +48,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_map_io carolo_slam_core)
   catkin_add_gtest(test_cloud_conversion test/test_cloud_conversion.cpp)
   target_link_libraries(test_cloud_conversion carolo_slam_core ${catkin_LIBRARIES})
+  find_package(rostest REQUIRED)
+  add_rostest(test/slam_node.test)
 endif()
 
 install(TARGETS carolo_slam_core slam_node

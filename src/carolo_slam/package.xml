@@ -27,4 +27,9 @@
   <depend>libceres-dev</depend>
 
   <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
+  <!-- test/rt_slam_node.py -->
+  <test_depend>rospy</test_depend>
+  <test_depend>std_msgs</test_depend>
+  <test_depend>tf2_msgs</test_depend>
 </package>

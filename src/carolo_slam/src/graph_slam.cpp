@@ -402,10 +402,13 @@ ScanResult GraphSlam::addScan(double stamp, const Pose2D& odom_pose, const std::
   setMapToOdom(pose * odom_pose.inverse());
 
   if (mode_ == SlamMode::kMapping && !localization_only_) {
-    const bool moved = !have_last_node_ ||
-                       translationDistance(odom_pose, last_node_odom_) >= options_.motion_filter_max_distance ||
-                       angleDistance(odom_pose, last_node_odom_) >= options_.motion_filter_max_angle ||
-                       stamp - last_node_stamp_ >= options_.motion_filter_max_time;
+    // (a tolerance so that steps of exactly max_distance pass despite rounding)
+    constexpr double kTolerance = 1e-9;
+    const bool moved =
+        !have_last_node_ ||
+        translationDistance(odom_pose, last_node_odom_) >= options_.motion_filter_max_distance - kTolerance ||
+        angleDistance(odom_pose, last_node_odom_) >= options_.motion_filter_max_angle - kTolerance ||
+        stamp - last_node_stamp_ >= options_.motion_filter_max_time;
     if (moved && enough_points) {
       const int node = addNode(stamp, pose, odom_pose, points);
       have_last_node_ = true;

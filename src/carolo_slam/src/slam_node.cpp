@@ -185,8 +185,10 @@ class SlamNode {
       }
       ROS_INFO("carolo_slam: localisation only on %s (%d x %d cells at %.3f m)", map_file.c_str(), map.width,
                map.height, map.resolution);
+      slam_.setInitialPose(initial);
     }
-    slam_.setInitialPose(initial);
+    // While mapping, map and odom coincide at the start (map_to_odom is the identity until corrections).
+    localization_only_ = localization_only;
 
     map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
     pose_pub_ = nh_.advertise<geometry_msgs::PoseWithCovarianceStamped>("slam/pose", 5);
@@ -371,6 +373,11 @@ class SlamNode {
                         msg->header.frame_id.c_str(), map_frame_.c_str());
       return;
     }
+    if (!localization_only_) {
+      ROS_WARN_THROTTLE(kWarnPeriod,
+                        "carolo_slam: initialpose ignored while mapping (the map is anchored at the start)");
+      return;
+    }
     const auto& p = msg->pose.pose;
     slam_.setInitialPose(Pose2D(p.position.x, p.position.y, tf2::getYaw(p.orientation)));
   }
@@ -383,6 +390,7 @@ class SlamNode {
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   std::string map_frame_, odom_frame_, published_frame_;
   double min_z_ = -1.0, max_z_ = 2.0, lookup_timeout_ = 0.2;
+  bool localization_only_ = false;
   ros::Publisher map_pub_, pose_pub_, status_pub_;
   ros::Subscriber cloud_sub_, initial_pose_sub_;
   ros::ServiceServer save_map_srv_;

@@ -107,15 +107,22 @@ void SubmapGrid::markObserved(const std::vector<Eigen::Vector2d>& points, const 
     const int sector = std::min(kSectors - 1, static_cast<int>((std::atan2(d.y(), d.x()) + M_PI) / sector_width));
     farthest[sector] = std::max(farthest[sector], d.norm());
   }
+  // Sub-rays per sector, enough to be a cell apart at the farthest point; their directions are tabulated
+  // so the fill needs no trigonometry.
   const double res = likelihood_.resolution;
+  const double max_range = *std::max_element(farthest.begin(), farthest.end());
+  const int rays = 1 + static_cast<int>(std::ceil(max_range * sector_width / res));
+  std::vector<Eigen::Vector2d> directions(static_cast<size_t>(rays) + 1);
   for (int sector = 0; sector < kSectors; ++sector) {
     if (farthest[sector] <= 0.0) continue;
     const double start_angle = -M_PI + sector * sector_width;
+    for (int i = 0; i <= rays; ++i) {
+      const double angle = start_angle + sector_width * i / rays;
+      directions[i] = Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    }
     for (double r = 0.0; r <= farthest[sector]; r += res) {
-      const int samples = 1 + static_cast<int>(std::ceil(r * sector_width / res));
-      for (int i = 0; i <= samples; ++i) {
-        const double angle = start_angle + sector_width * i / samples;
-        const Eigen::Vector2d q = origin + r * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      for (const auto& direction : directions) {
+        const Eigen::Vector2d q = origin + r * direction;
         const int ix = static_cast<int>(std::lround(q.x() / res)) - min_kx_;
         const int iy = static_cast<int>(std::lround(q.y() / res)) - min_ky_;
         if (ix < 0 || iy < 0 || ix >= width() || iy >= height()) continue;

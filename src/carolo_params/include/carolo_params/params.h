@@ -32,7 +32,11 @@ T read(const ros::NodeHandle& nh, const std::string& name, const T& default_valu
     int as_int;
     if (nh.getParam(name, as_int)) return static_cast<T>(as_int);
   }
-  throw ParameterError("parameter '" + nh.resolveName(name) + "' has the wrong type");
+  XmlRpc::XmlRpcValue given;
+  nh.getParam(name, given);
+  std::ostringstream msg;
+  msg << "parameter '" << nh.resolveName(name) << "' has the wrong type (got " << given.toXml() << ")";
+  throw ParameterError(msg.str());
 }
 
 /** read() for numbers, checked to lie in [min_value, max_value]. */
