@@ -43,4 +43,5 @@
   <test_depend>carolo_description</test_depend>
   <test_depend>carolo_testing</test_depend>
   <test_depend>roslib</test_depend>
+  <test_depend>rospkg</test_depend>
 </package>

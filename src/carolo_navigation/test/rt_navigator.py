@@ -11,18 +11,23 @@ from __future__ import annotations
 import math
 import threading
 import unittest
+from pathlib import Path
 
 import actionlib
+import rospkg
 import rospy
 import rostest
 import tf2_ros
 from actionlib_msgs.msg import GoalStatus
+from carolo_course.config import load_robot_config
 from geometry_msgs.msg import PoseStamped, TransformStamped, Twist
 from move_base_msgs.msg import MoveBaseAction, MoveBaseActionResult, MoveBaseGoal
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
 
-ROBOT_RADIUS = 0.2245
+# the robot's radius from its config file (the single source of the robot's numbers)
+ROBOT_RADIUS = load_robot_config(Path(rospkg.RosPack().get_path("carolo_description")) / "config"
+                                 / "arlobot.yaml").geometry.base_radius
 BEAMS = 360
 RANGE_MAX = 4.0
 RATE = 50.0

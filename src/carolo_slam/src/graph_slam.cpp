@@ -361,8 +361,13 @@ ScanResult GraphSlam::addScan(double stamp, const Pose2D& odom_pose, const std::
     // Only points where the submap has looked before (see SubmapGrid::observed).
     std::vector<Eigen::Vector2d> known_area_points;
     known_area_points.reserve(matching_points.size());
+    // The test point is pushed outwards by observed_margin: the far edge of the observed area is itself made of
+    // noisy points, and keeping only the points whose noise pulls them inside it biases the match backwards.
     for (const auto& p : matching_points) {
-      if (submap.grid->observed(start * p)) known_area_points.push_back(p);
+      const double range = p.norm();
+      if (range > 0.0 && submap.grid->observed(start * (p * (1.0 + options_.observed_margin / range)))) {
+        known_area_points.push_back(p);
+      }
     }
     const MatchResult match = known_area_points.size() >= static_cast<size_t>(options_.min_matching_points)
                                   ? tracking_matcher_.match(submap.grid->likelihood(), known_area_points, start, start)

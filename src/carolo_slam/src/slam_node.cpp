@@ -49,6 +49,7 @@ SlamOptions readOptions(const ros::NodeHandle& pnh) {
   o.voxel_filter_size = readInRange(pnh, "voxel_filter_size", o.voxel_filter_size, 0.0, 1.0);
   o.max_matching_points = readInRange(pnh, "max_matching_points", o.max_matching_points, 10, 100000);
   o.min_matching_points = readInRange(pnh, "min_matching_points", o.min_matching_points, 1, 100000);
+  o.observed_margin = readInRange(pnh, "observed_margin", o.observed_margin, 0.0, 1.0);
   o.motion_filter_max_distance =
       readInRange(pnh, "motion_filter/max_distance_meters", o.motion_filter_max_distance, 0.0, 10.0);
   o.motion_filter_max_angle = readInRange(pnh, "motion_filter/max_angle_radians", o.motion_filter_max_angle, 0.0, M_PI);

@@ -31,17 +31,28 @@ Definitions (all lengths along the course are arc lengths of the centre line):
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
 
 import numpy as np
+from carolo_course.config import load_robot_config
 from carolo_course.track import Obstacle, Scenario
 
 RATE_MISS_TEXT = "missed its desired rate"
 
 
+def robot_width(config: Path | str | None = None) -> float:
+    """The robot's width from its config file (2 × geometry.base_radius); default: the ArloBot's."""
+    if not config:
+        import rospkg
+
+        config = Path(rospkg.RosPack().get_path("carolo_description")) / "config" / "arlobot.yaml"
+    return 2.0 * load_robot_config(Path(config)).geometry.base_radius
+
+
 @dataclass
 class EvalParams:
-    robot_width: float = 0.449      # m (ArloBot: 2 × 0.2245)
+    robot_width: float = field(default_factory=robot_width)   # m, from the robot config
     hysteresis: float = 0.02        # m
     zone_before: float = 3.0        # m before a right-lane obstacle's front where an avoidance may start
     merge_limit: float = 2.0        # m after its rear (the Carolo rule)

@@ -22,13 +22,12 @@ from pathlib import Path
 import rosgraph
 import rospkg
 import rospy
-from carolo_course.config import load_robot_config
 from carolo_course.track import CourseError, load_scenario
 from carolo_testing.session import free_port
 from std_msgs.msg import String
 
 from carolo_eval.feed import RUN_INFO, TRUTH, WINDOW
-from carolo_eval.metrics import EvalParams, ScenarioEvaluator
+from carolo_eval.metrics import EvalParams, ScenarioEvaluator, robot_width
 from carolo_eval.offline import truth_samples
 from carolo_eval.online import OnlineEvaluator
 
@@ -93,12 +92,6 @@ def resolve_launch(spec: str) -> tuple[str, str]:
     if not path.exists():
         raise StartError(f"--launch {spec}: {path} does not exist")
     return pkg, name
-
-
-def robot_width(path: Path | None) -> float:
-    if path is None:
-        path = Path(rospkg.RosPack().get_path("carolo_description")) / "config" / "arlobot.yaml"
-    return 2.0 * load_robot_config(path).geometry.base_radius
 
 
 class Process:

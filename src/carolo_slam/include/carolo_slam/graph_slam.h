@@ -27,6 +27,7 @@ struct SlamOptions {
   double voxel_filter_size = 0.05;  // m, matching uses one point per voxel
   int max_matching_points = 400;    // and at most this many
   int min_matching_points = 20;     // fewer: the scan is not matched (the odometry prior is kept)
+  double observed_margin = 0.01;    // m, tracking uses points this far inside the observed area (about the noise)
   // motion filter: a scan becomes a graph node when the robot moved this much since the last node
   double motion_filter_max_distance = 0.1;  // m
   double motion_filter_max_angle = 0.1;     // rad
