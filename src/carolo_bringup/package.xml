@@ -15,6 +15,7 @@
   <exec_depend>markfreespace</exec_depend>
   <exec_depend>carolo_navigation</exec_depend>
   <exec_depend>posefinder</exec_depend>
+  <exec_depend>carolo_slam</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rviz</exec_depend>
 </package>

@@ -14,6 +14,11 @@ find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 # Debian's pluginlib is the ament-built one (with a catkin/rospack fallback); it exports a CMake target.
 find_package(pluginlib REQUIRED)
 find_package(Boost REQUIRED COMPONENTS system)
+# yaml-cpp (Debian's libyaml-cpp-dev, target yaml-cpp) only for the benchmark: bench_support.h reads the
+# robot's lidar from the robot config, the one source of the robot's numbers. The libraries and the node
+# do not use it.
+find_package(yaml-cpp REQUIRED)
+set(ROBOT_CONFIG "${CMAKE_CURRENT_SOURCE_DIR}/../carolo_description/config/arlobot.yaml")
 
 catkin_package(
   INCLUDE_DIRS include
@@ -55,7 +60,8 @@ target_link_libraries(costmap_node carolo_costmap ${catkin_LIBRARIES})
 
 # Benchmark driver (bench/bench_costmap.py); not test_* so the gtest collector skips it.
 add_executable(bench_costmap_update bench/bench_costmap_update.cpp)
-target_link_libraries(bench_costmap_update carolo_costmap carolo_costmap_layers ${catkin_LIBRARIES})
+target_link_libraries(bench_costmap_update carolo_costmap carolo_costmap_layers ${catkin_LIBRARIES} yaml-cpp)
+target_compile_definitions(bench_costmap_update PRIVATE ROBOT_CONFIG="${ROBOT_CONFIG}")
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_costmap_core test/test_costmap_core.cpp)

@@ -27,11 +27,16 @@
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>tf2_sensor_msgs</depend>
+  <!-- libyaml-cpp-dev: only bench/ (bench_support.h) reads the robot config (carolo_description); built always -->
+  <build_depend>yaml-cpp</build_depend>
+  <exec_depend>yaml-cpp</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rosbash</test_depend>
+  <!-- bench/: the robot config (the lidar) -->
+  <test_depend>carolo_description</test_depend>
   <!-- bench/bench_costmap.py -->
   <test_depend>carolo_testing</test_depend>
 

@@ -7,6 +7,11 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 find_package(catkin REQUIRED COMPONENTS carolo_params roscpp sensor_msgs)
+# yaml-cpp (Debian's libyaml-cpp-dev, target yaml-cpp) only for the benchmark and the gtest: they read the
+# robot's lidar from the robot config, the one source of the robot's numbers. The library and the node
+# get theirs from the scan messages and parameters.
+find_package(yaml-cpp REQUIRED)
+set(ROBOT_CONFIG "${CMAKE_CURRENT_SOURCE_DIR}/../carolo_description/config/arlobot.yaml")
 
 catkin_package(
   INCLUDE_DIRS include
@@ -25,11 +30,13 @@ target_link_libraries(scan_shadow_filter carolo_filters_core ${catkin_LIBRARIES}
 add_dependencies(scan_shadow_filter ${catkin_EXPORTED_TARGETS})
 
 add_executable(bench_shadow_filter bench/bench_shadow_filter.cpp)
-target_link_libraries(bench_shadow_filter carolo_filters_core)
+target_link_libraries(bench_shadow_filter carolo_filters_core yaml-cpp)
+target_compile_definitions(bench_shadow_filter PRIVATE ROBOT_CONFIG="${ROBOT_CONFIG}")
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_shadow_filter test/test_shadow_filter.cpp)
-  target_link_libraries(test_shadow_filter carolo_filters_core gtest_main)
+  target_link_libraries(test_shadow_filter carolo_filters_core yaml-cpp gtest_main)
+  target_compile_definitions(test_shadow_filter PRIVATE ROBOT_CONFIG="${ROBOT_CONFIG}")
   find_package(rostest REQUIRED)
   add_rostest(test/shadow_filter_sim.test)
   add_rostest(test/scan_shadow_filter_bad_params.test)

@@ -10,6 +10,9 @@
   <depend>carolo_params</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
+  <!-- libyaml-cpp-dev: only bench/ and test/ read the robot config (carolo_description); built always -->
+  <build_depend>yaml-cpp</build_depend>
+  <exec_depend>yaml-cpp</exec_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosbash</test_depend>

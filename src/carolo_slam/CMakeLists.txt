@@ -50,6 +50,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_cloud_conversion carolo_slam_core ${catkin_LIBRARIES})
   find_package(rostest REQUIRED)
   add_rostest(test/slam_node.test)
+  add_rostest(test/slam_node_clock_reset.test)
 endif()
 
 install(TARGETS carolo_slam_core slam_node

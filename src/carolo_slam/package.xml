@@ -32,4 +32,5 @@
   <test_depend>rospy</test_depend>
   <test_depend>std_msgs</test_depend>
   <test_depend>tf2_msgs</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
 </package>

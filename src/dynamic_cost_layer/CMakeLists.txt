@@ -10,6 +10,10 @@ set(CATKIN_DEPS carolo_costmap carolo_params roscpp sensor_msgs geometry_msgs st
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 # Debian's pluginlib is the ament-built one; it exports the pluginlib::pluginlib target.
 find_package(pluginlib REQUIRED)
+# yaml-cpp (Debian's libyaml-cpp-dev, target yaml-cpp) only for bench_global_costmap: carolo_costmap's
+# bench_support.h reads the robot's lidar from the robot config, the one source of the robot's numbers.
+find_package(yaml-cpp REQUIRED)
+set(ROBOT_CONFIG "${CMAKE_CURRENT_SOURCE_DIR}/../carolo_description/config/arlobot.yaml")
 
 catkin_package(
   INCLUDE_DIRS include
@@ -36,7 +40,8 @@ target_link_libraries(bench_dynamic_layer dynamic_cost_layer_core)
 # catkin_make build (carolo_costmap does not export it in catkin_package LIBRARIES).
 if(TARGET carolo_costmap_layers)
   add_executable(bench_global_costmap bench/bench_global_costmap.cpp)
-  target_link_libraries(bench_global_costmap dynamic_cost_layer carolo_costmap_layers ${catkin_LIBRARIES})
+  target_link_libraries(bench_global_costmap dynamic_cost_layer carolo_costmap_layers ${catkin_LIBRARIES} yaml-cpp)
+  target_compile_definitions(bench_global_costmap PRIVATE ROBOT_CONFIG="${ROBOT_CONFIG}")
   install(TARGETS bench_global_costmap RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 

@@ -18,6 +18,9 @@
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>pluginlib</depend>
+  <!-- libyaml-cpp-dev: only bench/ reads the robot config (carolo_description); built always -->
+  <build_depend>yaml-cpp</build_depend>
+  <exec_depend>yaml-cpp</exec_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosbash</test_depend>
@@ -25,6 +28,8 @@
   <test_depend>map_msgs</test_depend>
   <test_depend>nav_msgs</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
+  <!-- bench/: the robot config (the lidar) -->
+  <test_depend>carolo_description</test_depend>
   <test_depend>python3-numpy</test_depend>
   <!-- bench/*.py -->
   <test_depend>carolo_testing</test_depend>

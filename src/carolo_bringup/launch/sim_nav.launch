@@ -10,6 +10,7 @@
   <arg name="record" default=""/>                  <!-- a bag file path: record the run there -->
   <arg name="duration" default="0"/>
   <arg name="config_dir" default="$(find carolo_bringup)/config"/>
+  <arg name="slam" default="false"/>                <!-- carolo_slam on RoadPointCloud2: map, map -> odom -->
 
   <include file="$(find carolo_sim)/launch/sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -45,6 +46,10 @@
   <node pkg="posefinder" type="posefinder" name="posefinder" output="screen">
     <rosparam command="load" file="$(arg config_dir)/posefinder.yaml"/>
   </node>
+
+  <include if="$(arg slam)" file="$(find carolo_slam)/launch/slam.launch">
+    <arg name="config" value="$(arg config_dir)/slam.yaml"/>
+  </include>
 
   <node if="$(eval record != '')" pkg="rosbag" type="record" name="record"
         args="-O $(arg record) /clock /tf /tf_static scan scan_filtered encoder_odom imu/data odometry/filtered cmd_vel roadDetection/road NavPointData points move_base/GlobalPlanner/plan move_base/TebLocalPlannerROS/local_plan ground_truth/odom ground_truth/contacts"/>

@@ -2,8 +2,9 @@
 """Runs the C++ benchmark bench_costmap_update: one update of the 9 x 9 m, 0.05 m rolling master grid.
 
 Obstacle + inflation layers, fed through the observation buffers (tf2 transforms included) by a
-full 683-beam scan and a 500-point road cloud; the robot moves between updates. Two inflation
-radii: the thesis' 0.05 m and costmap_2d's default 0.55 m. Goal <= 2 ms per update.
+full scan of the robot's lidar (from the robot config, carolo_description/config/arlobot.yaml; the
+figures record its size as "scan_beams") and a 500-point road cloud; the robot moves between updates.
+Two inflation radii: the thesis' 0.05 m and costmap_2d's default 0.55 m. Goal <= 2 ms per update.
 """
 from __future__ import annotations
 
@@ -18,7 +19,7 @@ ITERATIONS = 500
 def main() -> None:
     result = run_cpp_bench("carolo_costmap", "bench_costmap_update", "costmap",
                            ("one LayeredCostmap update, 9 x 9 m at 0.05 m, rolling, obstacle + inflation layers, "
-                            "683-beam scan + 500-point road cloud buffered (tf2) each update; "
+                            "robot lidar scan + 500-point road cloud buffered (tf2) each update; "
                             "total = buffering + updateMap (wall time); total_cpu = the same in thread CPU time"),
                            GOAL_MS, args=[str(ITERATIONS)], median_ms=lambda c: c["total_ms"]["median"],
                            configurations=True)

@@ -1,5 +1,7 @@
-// The shadow filter against constructed scans (analytic geometry) and a brute-force reference.
+// The shadow filter against constructed scans (analytic geometry) and a brute-force reference, on the
+// robot's lidar as the robot config ROBOT_CONFIG (set by CMake) describes it.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <limits>
@@ -16,14 +18,60 @@ using carolo_filters::ShadowFilterParams;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kBeams = 683;
-constexpr double kAngleMin = -2.0943951;
-constexpr double kIncrement = 2 * 2.0943951 / (kBeams - 1);
-constexpr double kRangeMin = 0.09;
-constexpr double kRangeMax = 4.0;
+
+/** The robot's lidar: what the filter sees of it. */
+struct Lidar {
+  int beams;
+  double angle_min;  // [rad]
+  double increment;  // [rad]
+  double range_min;  // [m]
+  double range_max;  // [m]
+};
+
+/** lidar.<key> of the robot config `file`; throws naming file and key if it is missing or not a number. */
+template <typename T>
+T lidarValue(const YAML::Node& config, const std::string& file, const std::string& key) {
+  const YAML::Node value = config["lidar"] ? config["lidar"][key] : YAML::Node();
+  if (!value) throw std::runtime_error("robot config " + file + ": missing key lidar." + key);
+  try {
+    return value.as<T>();
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("robot config " + file + ": key lidar." + key + " is not a number: " + e.what());
+  }
+}
+
+Lidar loadLidar(const std::string& file) {
+  YAML::Node config;
+  try {
+    config = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("robot config " + file + ": cannot be read: " + e.what());
+  }
+  const int samples = lidarValue<int>(config, file, "samples");
+  const double angle_min = lidarValue<double>(config, file, "angle_min");
+  const double angle_max = lidarValue<double>(config, file, "angle_max");
+  if (samples < 2 || !(angle_max > angle_min))
+    throw std::runtime_error("robot config " + file + ": lidar needs samples >= 2 and angle_max > angle_min");
+  return {samples, angle_min, (angle_max - angle_min) / (samples - 1), lidarValue<double>(config, file, "range_min"),
+          lidarValue<double>(config, file, "range_max")};
+}
+
+/** The robot's lidar, read once; a test that cannot read it fails with the message naming file and key. */
+const Lidar& robotLidar() {
+  static const Lidar lidar = loadLidar(ROBOT_CONFIG);
+  return lidar;
+}
+
+/** Throws unless the scene's ranges nearest .. farthest lie within the lidar's range (it is made for that). */
+void requireSceneInRange(double nearest, double farthest) {
+  const Lidar& lidar = robotLidar();
+  if (nearest < lidar.range_min || farthest > lidar.range_max)
+    throw std::runtime_error("the test scene spans " + std::to_string(nearest) + " .. " + std::to_string(farthest) +
+                             " m, outside the lidar's range in " + std::string(ROBOT_CONFIG));
+}
 
 double beamAngle(int i) {
-  return kAngleMin + i * kIncrement;
+  return robotLidar().angle_min + i * robotLidar().increment;
 }
 
 // Range along beam angle `a` to the axis-aligned box [x0, x1] x [y0, y1] (slab method), or inf.
@@ -54,9 +102,12 @@ double rayWall(double a, double wall_x) {
 // outgoing ray and the vector from p_j to p_i by acos of the dot product, std::set of deletions.
 // A no-return neighbour (+inf, beyond range_max) stands for a point at range_max.
 std::set<int> referenceRemoved(const std::vector<float>& r, const ShadowFilterParams& p) {
+  const Lidar& lidar = robotLidar();
   const int n = static_cast<int>(r.size());
-  auto valid = [&](int k) { return std::isfinite(r[k]) && r[k] >= kRangeMin && r[k] <= kRangeMax; };
-  auto partner = [&](int k) { return valid(k) ? static_cast<double>(r[k]) : (r[k] > kRangeMax ? kRangeMax : -1.0); };
+  auto valid = [&](int k) { return std::isfinite(r[k]) && r[k] >= lidar.range_min && r[k] <= lidar.range_max; };
+  auto partner = [&](int k) {
+    return valid(k) ? static_cast<double>(r[k]) : (r[k] > lidar.range_max ? lidar.range_max : -1.0);
+  };
   std::set<int> removed;
   for (int i = 0; i < n; ++i) {
     if (!valid(i)) continue;
@@ -87,15 +138,17 @@ struct BoxScene {
 // A 0.4 x 0.4 m box 1.2 m ahead of the lidar in front of a wall 3.5 m ahead; beside both box
 // edges `veil` beams return a range between box and wall (the mixed-pixel effect).
 BoxScene boxScene(int veil) {
+  const Lidar& lidar = robotLidar();
+  requireSceneInRange(1.2, 3.5);
   BoxScene scene;
-  scene.ranges.resize(kBeams);
-  for (int i = 0; i < kBeams; ++i) {
+  scene.ranges.resize(lidar.beams);
+  for (int i = 0; i < lidar.beams; ++i) {
     const double a = beamAngle(i);
     const double box = rayBox(a, 1.2, 1.6, -0.2, 0.2);
     const double wall = rayWall(a, 3.5);
     const double r = std::min(box, wall);
     scene.ranges[i] =
-        static_cast<float>(std::isfinite(r) && r <= kRangeMax ? r : std::numeric_limits<double>::infinity());
+        static_cast<float>(std::isfinite(r) && r <= lidar.range_max ? r : std::numeric_limits<double>::infinity());
     if (std::isfinite(box)) scene.box_beams.push_back(i);
   }
   const int first = scene.box_beams.front(), last = scene.box_beams.back();
@@ -113,12 +166,13 @@ BoxScene boxScene(int veil) {
 }  // namespace
 
 TEST(ShadowFilter, RemovesTheVeilAndKeepsTheBoxOutline) {
+  const Lidar& lidar = robotLidar();
   for (int veil = 1; veil <= 3; ++veil) {
     BoxScene scene = boxScene(veil);
     ASSERT_GT(scene.box_beams.size(), 10u);
     std::vector<float> ranges = scene.ranges;
     ShadowFilter filter{ShadowFilterParams{}};
-    filter.apply(ranges, kIncrement, kRangeMin, kRangeMax);
+    filter.apply(ranges, lidar.increment, lidar.range_min, lidar.range_max);
     for (int i : scene.veil_beams)
       EXPECT_TRUE(std::isnan(ranges[i])) << "veil beam " << i << " kept (veil " << veil << ")";
     for (int i : scene.box_beams)
@@ -126,7 +180,7 @@ TEST(ShadowFilter, RemovesTheVeilAndKeepsTheBoxOutline) {
     // Only points behind the box edges may go: every removed beam is farther than the box and within
     // `neighbors` beams of a shadow start, which is a veil beam or the wall beam next to the veil.
     const int first = scene.box_beams.front(), last = scene.box_beams.back();
-    for (int i = 0; i < kBeams; ++i) {
+    for (int i = 0; i < lidar.beams; ++i) {
       if (!std::isnan(ranges[i])) continue;
       const int reach = 20 + veil + 1;
       EXPECT_TRUE((i >= first - reach && i < first) || (i > last && i <= last + reach)) << i;
@@ -136,34 +190,38 @@ TEST(ShadowFilter, RemovesTheVeilAndKeepsTheBoxOutline) {
 }
 
 TEST(ShadowFilter, LeavesAScanWithoutDepthEdgesAlone) {
-  std::vector<float> ranges(kBeams);
-  for (int i = 0; i < kBeams; ++i) ranges[i] = static_cast<float>(std::min(rayWall(beamAngle(i), 2.0), 3.9));
+  const Lidar& lidar = robotLidar();
+  requireSceneInRange(2.0, 3.9);
+  std::vector<float> ranges(lidar.beams);
+  for (int i = 0; i < lidar.beams; ++i) ranges[i] = static_cast<float>(std::min(rayWall(beamAngle(i), 2.0), 3.9));
   // The wall seen head-on and out to 60 deg: the line between neighbours is far from the beam.
   std::vector<float> in = ranges;
   ShadowFilter filter{ShadowFilterParams{}};
-  filter.apply(ranges, kIncrement, kRangeMin, kRangeMax);
-  for (int i = 0; i < kBeams; ++i) {
+  filter.apply(ranges, lidar.increment, lidar.range_min, lidar.range_max);
+  for (int i = 0; i < lidar.beams; ++i) {
     const double incidence = std::fabs(beamAngle(i)) * 180.0 / kPi;
     if (incidence < 60.0) EXPECT_FLOAT_EQ(ranges[i], in[i]) << i;
   }
 }
 
 TEST(ShadowFilter, RemovesAGrazingWallAsLaserFiltersDoes) {
+  const Lidar& lidar = robotLidar();
   // A wall seen at more than 80 deg incidence looks like a veil: the rule removes its far part,
   // exactly as the reference does. This documents the limit of the method.
-  std::vector<float> ranges(kBeams, std::numeric_limits<float>::infinity());
-  for (int i = 0; i < kBeams; ++i) {
+  std::vector<float> ranges(lidar.beams, std::numeric_limits<float>::infinity());
+  for (int i = 0; i < lidar.beams; ++i) {
     const double r = rayWall(beamAngle(i), 0.5);
-    if (r <= kRangeMax) ranges[i] = static_cast<float>(r);
+    if (r <= lidar.range_max) ranges[i] = static_cast<float>(r);
   }
   const std::set<int> expected = referenceRemoved(ranges, ShadowFilterParams{});
   ShadowFilter filter{ShadowFilterParams{}};
-  filter.apply(ranges, kIncrement, kRangeMin, kRangeMax);
+  filter.apply(ranges, lidar.increment, lidar.range_min, lidar.range_max);
   EXPECT_FALSE(expected.empty());
-  for (int i = 0; i < kBeams; ++i) EXPECT_EQ(std::isnan(ranges[i]), expected.count(i) == 1) << i;
+  for (int i = 0; i < lidar.beams; ++i) EXPECT_EQ(std::isnan(ranges[i]), expected.count(i) == 1) << i;
 }
 
 TEST(ShadowFilter, MatchesTheBruteForceReferenceOnRandomScenes) {
+  const Lidar& lidar = robotLidar();
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   for (int trial = 0; trial < 60; ++trial) {
@@ -174,9 +232,9 @@ TEST(ShadowFilter, MatchesTheBruteForceReferenceOnRandomScenes) {
     p.min_angle = 5.0 + trial % 4 * 5.0;
     p.max_angle = 175.0 - trial % 4 * 5.0;
     // Piecewise scenes: segments at random depths with noise, veils, NaN and inf gaps.
-    std::vector<float> ranges(kBeams);
+    std::vector<float> ranges(lidar.beams);
     double depth = 1.0;
-    for (int i = 0; i < kBeams; ++i) {
+    for (int i = 0; i < lidar.beams; ++i) {
       if (uniform(rng) < 0.03) depth = 0.2 + 3.7 * uniform(rng);
       const double u = uniform(rng);
       if (u < 0.01)
@@ -191,9 +249,9 @@ TEST(ShadowFilter, MatchesTheBruteForceReferenceOnRandomScenes) {
     const std::set<int> expected = referenceRemoved(ranges, p);
     ShadowFilter filter(p);
     std::vector<float> out = ranges;
-    const size_t count = filter.apply(out, kIncrement, kRangeMin, kRangeMax);
+    const size_t count = filter.apply(out, lidar.increment, lidar.range_min, lidar.range_max);
     ASSERT_EQ(count, expected.size()) << "trial " << trial;
-    for (int i = 0; i < kBeams; ++i) {
+    for (int i = 0; i < lidar.beams; ++i) {
       if (expected.count(i))
         ASSERT_TRUE(std::isnan(out[i])) << "trial " << trial << " beam " << i;
       else if (std::isnan(ranges[i]))
@@ -205,6 +263,7 @@ TEST(ShadowFilter, MatchesTheBruteForceReferenceOnRandomScenes) {
 }
 
 TEST(ShadowFilter, PassesInvalidReturnsThroughUntouched) {
+  const Lidar& lidar = robotLidar();
   BoxScene scene = boxScene(2);
   std::vector<float> ranges = scene.ranges;
   // Invalid beams in the middle of the box and in the veil.
@@ -212,9 +271,10 @@ TEST(ShadowFilter, PassesInvalidReturnsThroughUntouched) {
   ranges[in_box] = std::numeric_limits<float>::quiet_NaN();
   ranges[in_box + 1] = std::numeric_limits<float>::infinity();
   ranges[in_box + 2] = -std::numeric_limits<float>::infinity();
+  ASSERT_LT(0.01, lidar.range_min) << "the test's short return must lie below range_min";
   ranges[in_box + 3] = 0.01f;  // below range_min
   ShadowFilter filter{ShadowFilterParams{}};
-  filter.apply(ranges, kIncrement, kRangeMin, kRangeMax);
+  filter.apply(ranges, lidar.increment, lidar.range_min, lidar.range_max);
   EXPECT_TRUE(std::isnan(ranges[in_box]));
   EXPECT_EQ(ranges[in_box + 1], std::numeric_limits<float>::infinity());
   EXPECT_EQ(ranges[in_box + 2], -std::numeric_limits<float>::infinity());
@@ -223,30 +283,35 @@ TEST(ShadowFilter, PassesInvalidReturnsThroughUntouched) {
     if (i < in_box || i > in_box + 3) EXPECT_FLOAT_EQ(ranges[i], scene.ranges[i]) << i;
   for (int i : scene.veil_beams) EXPECT_TRUE(std::isnan(ranges[i])) << i;
   std::vector<float> empty;
-  EXPECT_EQ(filter.apply(empty, kIncrement, kRangeMin, kRangeMax), 0u);
+  EXPECT_EQ(filter.apply(empty, lidar.increment, lidar.range_min, lidar.range_max), 0u);
 }
 
 TEST(ShadowFilter, RemovesAVeilPointIsolatedAmongNoReturnBeams) {
   // A wall end at 3.4 m, then nothing within range; one mixed pixel at 3.7 m two beams further,
-  // the beam between them beyond range (as the simulator produces when a veil range exceeds 4 m).
-  std::vector<float> ranges(kBeams, std::numeric_limits<float>::infinity());
-  for (int i = 300; i <= 340; ++i) ranges[i] = static_cast<float>(3.4 / std::cos((340 - i) * kIncrement));
+  // the beam between them beyond range (as the simulator produces when a veil range exceeds range_max).
+  const Lidar& lidar = robotLidar();
+  requireSceneInRange(3.4, 3.7);
+  ASSERT_GT(lidar.beams, 342);
+  std::vector<float> ranges(lidar.beams, std::numeric_limits<float>::infinity());
+  for (int i = 300; i <= 340; ++i) ranges[i] = static_cast<float>(3.4 / std::cos((340 - i) * lidar.increment));
   ranges[340] = 3.4f;
-  ranges[341] = 4.6f;  // beyond range_max
+  const float beyond = static_cast<float>(lidar.range_max + 0.6);
+  ranges[341] = beyond;
   ranges[342] = 3.7f;
   ShadowFilter filter{ShadowFilterParams{}};
-  filter.apply(ranges, kIncrement, kRangeMin, kRangeMax);
+  filter.apply(ranges, lidar.increment, lidar.range_min, lidar.range_max);
   EXPECT_TRUE(std::isnan(ranges[342]));
-  EXPECT_EQ(ranges[341], 4.6f);
+  EXPECT_EQ(ranges[341], beyond);
   EXPECT_FLOAT_EQ(ranges[340], 3.4f);
 }
 
 TEST(ShadowFilter, RemovesTheShadowStartPointOnlyWhenAsked) {
+  const Lidar& lidar = robotLidar();
   BoxScene scene = boxScene(2);
   ShadowFilterParams p;
   p.remove_shadow_start_point = true;
   std::vector<float> ranges = scene.ranges;
-  ShadowFilter(p).apply(ranges, kIncrement, kRangeMin, kRangeMax);
+  ShadowFilter(p).apply(ranges, lidar.increment, lidar.range_min, lidar.range_max);
   // The box's edge beams start the shadow and go too.
   EXPECT_TRUE(std::isnan(ranges[scene.box_beams.front()]));
   EXPECT_TRUE(std::isnan(ranges[scene.box_beams.back()]));

@@ -87,6 +87,7 @@ bool GraphSlam::loadMap(const OccupancyMap& map) {
   mode_ = SlamMode::kLocalization;
   tracked_submap_ = reference_submap_ = 0;
   relocalize_next_ = true;
+  relocalize_attempts_left_ = std::max(1, options_.relocalize_after_poor_scans);
   ++map_version_;
   return true;
 }
@@ -314,6 +315,7 @@ ScanResult GraphSlam::addScan(double stamp, const Pose2D& odom_pose, const std::
     setMapToOdom(initial_pose_ * odom_pose.inverse());
     have_initial_pose_ = false;
     relocalize_next_ = true;
+    relocalize_attempts_left_ = std::max(1, options_.relocalize_after_poor_scans);
   }
   const Pose2D prior = mapToOdom() * odom_pose;
   Pose2D pose = prior;
@@ -355,6 +357,10 @@ ScanResult GraphSlam::addScan(double stamp, const Pose2D& odom_pose, const std::
         relocalized = true;
         relocalize_next_ = false;
         result.relocalized = true;
+      } else if (relocalize_next_ && --relocalize_attempts_left_ <= 0) {
+        // The search costs tens of milliseconds: after an initial pose it is tried for a few scans only,
+        // then tracking carries on from the given pose (and relocalises after poor scans as usual).
+        relocalize_next_ = false;
       }
     }
     const Pose2D start = submap.pose.inverse() * pose;

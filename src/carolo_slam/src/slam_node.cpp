@@ -233,6 +233,7 @@ class SlamNode {
                           topic.c_str(), last_cloud_stamp_.toSec(), stamp.toSec());
         tf_buffer_.clear();
         slam_.resetOdometry();
+        last_cloud_stamp_ = stamp;  // the new time line starts here, whether or not this cloud is usable
       } else {
         ROS_WARN_THROTTLE(kWarnPeriod, "carolo_slam: %s: cloud at %.3f s is older than the last one (%.3f s); dropped",
                           topic.c_str(), stamp.toSec(), last_cloud_stamp_.toSec());

@@ -1,9 +1,11 @@
 // One update of the thesis' global costmap (9 x 9 m, 0.05 m, rolling): dynamic cost layer +
-// carolo_costmap's obstacle and inflation layers, fed each update with a full 683-beam scan, a
-// 500-point road cloud and a dynamic cloud of 100 discs of 1 m radius. Prints one JSON object.
+// carolo_costmap's obstacle and inflation layers, fed each update with a full scan of the robot's lidar
+// (the robot config ROBOT_CONFIG, set by CMake), a 500-point road cloud and a dynamic cloud of 100 discs
+// of 1 m radius. Prints one JSON object.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <functional>
 #include <random>
 #include <vector>
@@ -19,6 +21,7 @@
 namespace {
 using carolo_costmap::bench_support::boxSides;
 using carolo_costmap::bench_support::DriveScenario;
+using carolo_costmap::bench_support::Scanner;
 
 // The layers without a parameter server or subscriptions.
 class BenchDynamicLayer : public dynamic_cost_layer::DynamicCostLayer {
@@ -30,15 +33,11 @@ class BenchDynamicLayer : public dynamic_cost_layer::DynamicCostLayer {
   }
 };
 
-// A straight road corridor between two walls with two boxes on the road; the road's right and left
-// border lines; the robot weaves slightly.
-DriveScenario corridorScenario() {
+// A straight road corridor between two walls with two boxes on the road, seen by `scanner`; the road's
+// right and left border lines; the robot weaves slightly.
+DriveScenario corridorScenario(const Scanner& scanner) {
   DriveScenario scenario;
-  scenario.scanner.frame = "hokuyo_link";
-  scenario.scanner.mount_x = 0.175;
-  scenario.scanner.mount_z = 0.136;
-  scenario.scanner.range_min = 0.09f;
-  scenario.scanner.range_max = 4.0f;
+  scenario.scanner = scanner;
   scenario.world = {{-1e3, -2.0, 1e3, -2.0}, {-1e3, 2.0, 1e3, 2.0}};
   for (const auto& side : boxSides(6.0, -0.6, 6.4, -0.2)) scenario.world.push_back(side);
   for (const auto& side : boxSides(9.0, 0.3, 9.4, 0.7)) scenario.world.push_back(side);
@@ -77,6 +76,13 @@ sensor_msgs::PointCloudPtr makeDiscCloud(const ros::Time& stamp, std::mt19937& r
 int main(int argc, char** argv) {
   const int iterations = argc > 1 ? std::max(10, std::atoi(argv[1])) : 500;
   ros::Time::init();
+  Scanner scanner;
+  try {
+    scanner = carolo_costmap::bench_support::robotScanner(ROBOT_CONFIG);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_global_costmap: %s\n", e.what());
+    return 2;
+  }
   ros::Time::setNow(ros::Time(1000.0));
   tf2_ros::Buffer tf(ros::Duration(30.0));
   auto dynamic = boost::make_shared<BenchDynamicLayer>();
@@ -87,7 +93,7 @@ int main(int argc, char** argv) {
     return [&dynamic, discs]() { dynamic->cloudCallback(discs); };
   };
   const auto result =
-      carolo_costmap::bench_support::driveAlongRoad(stack, tf, corridorScenario(), iterations, 5, feed_discs);
+      carolo_costmap::bench_support::driveAlongRoad(stack, tf, corridorScenario(scanner), iterations, 5, feed_discs);
   std::printf("{\"iterations\": %d, %s}\n", iterations, carolo_costmap::bench_support::driveResultJson(result).c_str());
   // Discs and obstacles must be in the grid, or the figures measure an empty map.
   return result.known_cells > 0 && result.lethal_cells > 0 ? 0 : 1;

@@ -2,7 +2,9 @@
 """Runs the C++ benchmark bench_global_costmap: one update of the thesis' global costmap.
 
 9 x 9 m at 0.05 m, rolling; dynamic cost layer + obstacle layer + inflation layer; each update gets
-a full 683-beam scan, a 500-point road cloud and a dynamic cloud of 100 discs of 1 m radius.
+a full scan of the robot's lidar (from the robot config, carolo_description/config/arlobot.yaml; the
+figures record its size as "scan_beams"), a 500-point road cloud and a dynamic cloud of 100 discs of
+1 m radius.
 Goal <= 2 ms per update (issue 4). The binary is built only together with carolo_costmap.
 """
 from __future__ import annotations
@@ -16,7 +18,7 @@ ITERATIONS = 500
 def main() -> None:
     r = run_cpp_bench("dynamic_cost_layer", "bench_global_costmap", "global_costmap",
                       ("one global costmap update, 9 x 9 m at 0.05 m, rolling, dynamic + obstacle + inflation "
-                       "layers; 683-beam scan, 500-point road cloud and 100 discs of 1 m radius each update; "
+                       "layers; robot lidar scan, 500-point road cloud and 100 discs of 1 m radius each update; "
                        "total = buffering + updateMap"),
                       GOAL_MS, args=[str(ITERATIONS)], median_ms=lambda f: f["total_ms"]["median"])
     t = r["total_ms"]

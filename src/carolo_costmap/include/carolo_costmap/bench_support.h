@@ -3,13 +3,16 @@
 
 // The drive scenario the C++ costmap benchmarks share (carolo_costmap's bench_costmap_update and
 // dynamic_cost_layer's bench_global_costmap): a robot driving along a road at 0.5 m/s, updated at
-// 5 Hz, with a simulated 683-beam scan of a world of wall segments and a lane-marking cloud buffered
-// into an ObstacleInflationStack before every update. Header-only; the libraries do not use it.
+// 5 Hz, with a simulated scan of the robot's lidar (read from the robot config,
+// carolo_description/config/arlobot.yaml) of a world of wall segments and a lane-marking cloud buffered
+// into an ObstacleInflationStack before every update. Header-only; the libraries do not use it. Its
+// users link yaml-cpp.
 
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
 #include <tf2_ros/buffer.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chrono>
@@ -19,6 +22,7 @@
 #include <functional>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -59,32 +63,87 @@ inline double castRay(const std::vector<Segment>& world, double ox, double oy, d
   return best;
 }
 
-/** A Hokuyo URG-04LX-like scanner: 683 beams over 240 degrees, 1 cm range noise, mounted ahead of the base. */
+/** A scanner of `samples` beams from angle_min to angle_max, Gaussian range noise, mounted on the robot's axis. */
 struct Scanner {
   std::string frame;
-  double mount_x = 0.0;  // in base_footprint, on the robot's axis
+  int samples = 0;
+  double angle_min = 0.0;    // [rad]
+  double angle_max = 0.0;    // [rad]
+  float range_min = 0.0f;    // [m]
+  float range_max = 0.0f;    // [m]
+  double noise_sigma = 0.0;  // [m], standard deviation of the range noise
+  double mount_x = 0.0;      // in base_footprint, on the robot's axis
   double mount_z = 0.0;
-  float range_min = 0.0f;
-  float range_max = 0.0f;
 };
+
+/**
+ * The number at `section`.`key` of the robot config `file`; throws std::runtime_error naming file and key
+ * if it is missing or not a number.
+ */
+template <typename T>
+T robotConfigValue(const YAML::Node& config, const std::string& file, const std::string& section,
+                   const std::string& key) {
+  const std::string name = section + "." + key;
+  const YAML::Node value = config[section] ? config[section][key] : YAML::Node();
+  if (!value) throw std::runtime_error("robot config " + file + ": missing key " + name);
+  try {
+    return value.as<T>();
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("robot config " + file + ": key " + name + " is not a number: " + e.what());
+  }
+}
+
+/** The robot config `file` parsed; throws std::runtime_error naming the file if it cannot be read. */
+inline YAML::Node loadRobotConfig(const std::string& file) {
+  try {
+    return YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("robot config " + file + ": cannot be read: " + e.what());
+  }
+}
+
+/**
+ * The robot's lidar as the robot config `file` describes it (section lidar; the mounting from geometry:
+ * hokuyo_link at lidar_x, lidar_z in base_link, base_link base_z above base_footprint).
+ */
+inline Scanner robotScanner(const std::string& file) {
+  const YAML::Node config = loadRobotConfig(file);
+  Scanner scanner;
+  scanner.frame = "hokuyo_link";  // the URDF's name of the lidar's link
+  scanner.samples = robotConfigValue<int>(config, file, "lidar", "samples");
+  scanner.angle_min = robotConfigValue<double>(config, file, "lidar", "angle_min");
+  scanner.angle_max = robotConfigValue<double>(config, file, "lidar", "angle_max");
+  scanner.range_min = robotConfigValue<float>(config, file, "lidar", "range_min");
+  scanner.range_max = robotConfigValue<float>(config, file, "lidar", "range_max");
+  scanner.noise_sigma = robotConfigValue<double>(config, file, "lidar", "noise_sigma");
+  scanner.mount_x = robotConfigValue<double>(config, file, "geometry", "lidar_x");
+  scanner.mount_z = robotConfigValue<double>(config, file, "geometry", "base_z") +
+                    robotConfigValue<double>(config, file, "geometry", "lidar_z");
+  if (scanner.samples < 2 || !(scanner.angle_max > scanner.angle_min) || !(scanner.range_max > scanner.range_min) ||
+      !(scanner.noise_sigma >= 0.0))
+    throw std::runtime_error("robot config " + file +
+                             ": lidar needs samples >= 2, angle_max > angle_min, range_max > range_min and "
+                             "noise_sigma >= 0");
+  return scanner;
+}
 
 /** The scan the scanner at (lx, ly, yaw) in the world sees; beams beyond range_max are +inf. */
 inline sensor_msgs::LaserScan simulateScan(const Scanner& scanner, const std::vector<Segment>& world, double lx,
                                            double ly, double yaw, const ros::Time& stamp, std::mt19937& rng) {
-  constexpr int kBeams = 683;
   sensor_msgs::LaserScan scan;
   scan.header.frame_id = scanner.frame;
   scan.header.stamp = stamp;
-  scan.angle_min = static_cast<float>(-120.0 * M_PI / 180.0);
-  scan.angle_increment = static_cast<float>(240.0 * M_PI / 180.0 / (kBeams - 1));
-  scan.angle_max = scan.angle_min + (kBeams - 1) * scan.angle_increment;
+  scan.angle_min = static_cast<float>(scanner.angle_min);
+  scan.angle_increment = static_cast<float>((scanner.angle_max - scanner.angle_min) / (scanner.samples - 1));
+  scan.angle_max = scan.angle_min + (scanner.samples - 1) * scan.angle_increment;
   scan.range_min = scanner.range_min;
   scan.range_max = scanner.range_max;
-  std::normal_distribution<double> noise(0.0, 0.01);
-  scan.ranges.resize(kBeams);
-  for (int i = 0; i < kBeams; ++i) {
+  std::normal_distribution<double> noise(0.0, 1.0);  // scaled: noise_sigma may be 0
+  scan.ranges.resize(scanner.samples);
+  for (int i = 0; i < scanner.samples; ++i) {
     const double r = castRay(world, lx, ly, yaw + scan.angle_min + i * scan.angle_increment);
-    scan.ranges[i] = r > scan.range_max ? std::numeric_limits<float>::infinity() : static_cast<float>(r + noise(rng));
+    scan.ranges[i] = r > scan.range_max ? std::numeric_limits<float>::infinity()
+                                        : static_cast<float>(r + scanner.noise_sigma * noise(rng));
   }
   return scan;
 }
@@ -129,6 +188,7 @@ struct DriveScenario {
 /** Per-update figures after the warm-up (ms) and what the final master grid holds. */
 struct DriveResult {
   std::vector<double> buffer_ms, update_ms, total_ms, cpu_ms;  // total = buffering + updateMap; cpu: the same
+  int scan_beams = 0;                                          // beams of each simulated scan
   unsigned int known_cells = 0;
   unsigned int lethal_cells = 0;
 };
@@ -160,6 +220,7 @@ inline DriveResult driveAlongRoad(test_support::ObstacleInflationStack& stack, t
 
   std::mt19937 rng(seed);
   DriveResult result;
+  result.scan_beams = scanner.samples;
   const int warmup = 20;
   for (int k = 0; k < iterations + warmup; ++k) {
     const ros::Time stamp(1000.0 + 0.2 * k);
@@ -196,7 +257,7 @@ inline DriveResult driveAlongRoad(test_support::ObstacleInflationStack& stack, t
   return result;
 }
 
-/** The JSON fields of a DriveResult's timings and cell counts (without braces), for one printed object. */
+/** The JSON fields of a DriveResult's scan size, timings and cell counts (without braces), for one printed object. */
 inline std::string driveResultJson(const DriveResult& r) {
   const auto stats = [](const char* name, const std::vector<double>& sample) {
     const test_support::Stats s = test_support::summarize(sample);
@@ -205,9 +266,10 @@ inline std::string driveResultJson(const DriveResult& r) {
                   s.median, s.p95, s.max, s.mean);
     return std::string(text);
   };
-  return "\"known_cells\": " + std::to_string(r.known_cells) + ", \"lethal_cells\": " + std::to_string(r.lethal_cells) +
-         ", " + stats("buffer_ms", r.buffer_ms) + ", " + stats("update_ms", r.update_ms) + ", " +
-         stats("total_ms", r.total_ms) + ", " + stats("total_cpu_ms", r.cpu_ms);
+  return "\"scan_beams\": " + std::to_string(r.scan_beams) + ", \"known_cells\": " + std::to_string(r.known_cells) +
+         ", \"lethal_cells\": " + std::to_string(r.lethal_cells) + ", " + stats("buffer_ms", r.buffer_ms) + ", " +
+         stats("update_ms", r.update_ms) + ", " + stats("total_ms", r.total_ms) + ", " +
+         stats("total_cpu_ms", r.cpu_ms);
 }
 }  // namespace bench_support
 }  // namespace carolo_costmap

@@ -191,6 +191,7 @@ class GraphSlam {
   int nodes_since_optimization_ = 0;
   bool optimization_pending_ = false;
   bool relocalize_next_ = false;
+  int relocalize_attempts_left_ = 0;
   bool have_initial_pose_ = false;
   Pose2D initial_pose_;
   Eigen::Matrix3d last_covariance_ = Eigen::Matrix3d::Identity() * 1e-4;
