@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -65,9 +66,11 @@ const Lidar& robotLidar() {
 /** Throws unless the scene's ranges nearest .. farthest lie within the lidar's range (it is made for that). */
 void requireSceneInRange(double nearest, double farthest) {
   const Lidar& lidar = robotLidar();
-  if (nearest < lidar.range_min || farthest > lidar.range_max)
-    throw std::runtime_error("the test scene spans " + std::to_string(nearest) + " .. " + std::to_string(farthest) +
-                             " m, outside the lidar's range in " + std::string(ROBOT_CONFIG));
+  if (nearest >= lidar.range_min && farthest <= lidar.range_max) return;
+  std::ostringstream message;
+  message << "the test scene spans " << nearest << " .. " << farthest << " m, outside the lidar's range "
+          << lidar.range_min << " .. " << lidar.range_max << " m in " << ROBOT_CONFIG;
+  throw std::runtime_error(message.str());
 }
 
 double beamAngle(int i) {

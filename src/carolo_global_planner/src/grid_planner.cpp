@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <utility>
 
 #include <carolo_params/check.h>
@@ -49,7 +48,9 @@ const char* toString(PlanStatus status) {
   return "unknown";
 }
 
-GridPlanner::GridPlanner(const PlannerParams& params) : params_(params) {}
+GridPlanner::GridPlanner(const PlannerParams& params) : params_(params) {
+  for (int v = 0; v < 256; ++v) step_cost_[v] = stepCost(static_cast<uint8_t>(v));
+}
 
 double GridPlanner::stepCost(uint8_t cost) const {
   if (cost == kNoInformation) {
@@ -80,50 +81,86 @@ double GridPlanner::edgeWeight(const CostGridView& grid, int a, int b) const {
   return 0.5 * (sa + sb) * length;
 }
 
+void GridPlanner::beginSearch(int n) {
+  if (static_cast<int>(marks_.size()) != n || closed_mark_ >= std::numeric_limits<uint32_t>::max() - 2) {
+    marks_.assign(n, 0);
+    g_.resize(n);
+    parent_.resize(n);
+    closed_mark_ = 1;
+  }
+  open_mark_ = closed_mark_ + 1;
+  closed_mark_ += 2;
+  open_.clear();
+}
+
 bool GridPlanner::search(const CostGridView& grid, int start_cell, int goal_cell, int& expanded) {
-  const int n = grid.width * grid.height;
-  g_.assign(n, kInf);
-  parent_.assign(n, -1);
-  closed_.assign(n, 0);
+  const int width = grid.width, height = grid.height;
+  beginSearch(width * height);
   const bool use_heuristic = !params_.use_dijkstra && goal_cell >= 0;
-  const int gx = goal_cell >= 0 ? goal_cell % grid.width : 0;
-  const int gy = goal_cell >= 0 ? goal_cell / grid.width : 0;
+  const int gx = goal_cell >= 0 ? goal_cell % width : 0;
+  const int gy = goal_cell >= 0 ? goal_cell / width : 0;
+  const double neutral = params_.neutral_cost;
+  const bool quadratic = params_.use_quadratic;
   // Octile (8 neighbours) or Manhattan (4) distance times the cheapest step: admissible and consistent.
-  auto heuristic = [&](int cell) {
+  auto heuristic = [&](int x, int y) {
     if (!use_heuristic) return 0.0;
-    const int dx = std::abs(cell % grid.width - gx), dy = std::abs(cell / grid.width - gy);
-    const double d =
-        params_.use_quadratic ? (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy)) : static_cast<double>(dx + dy);
-    return d * params_.neutral_cost;
+    const int dx = std::abs(x - gx), dy = std::abs(y - gy);
+    const double d = quadratic ? (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy)) : static_cast<double>(dx + dy);
+    return d * neutral;
   };
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  g_[start_cell] = 0.0;
-  open.emplace(heuristic(start_cell), start_cell);
+  // Min-heap on f, ties to the smaller heuristic.
+  const auto later = [](const OpenEntry& a, const OpenEntry& b) { return a.f > b.f || (a.f == b.f && a.h > b.h); };
   static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  const int neighbours = params_.use_quadratic ? 8 : 4;
+  static const double kLength[8] = {1.0, 1.0, 1.0, 1.0, kSqrt2, kSqrt2, kSqrt2, kSqrt2};
+  int offset[8];
+  for (int k = 0; k < 8; ++k) offset[k] = kDx[k] + kDy[k] * width;
+  const int neighbours = quadratic ? 8 : 4;
+  const uint8_t* costs = grid.costs;
+  const uint32_t open_mark = open_mark_, closed_mark = closed_mark_;
+  const bool outline = params_.outline_map;
+  const int sx = start_cell % width, sy = start_cell / width;
+  g_[start_cell] = 0.0;
+  parent_[start_cell] = -1;
+  marks_[start_cell] = open_mark;
+  const double h0 = heuristic(sx, sy);
+  open_.push_back({h0, h0, start_cell});
   expanded = 0;
-  while (!open.empty()) {
-    const int cell = open.top().second;
-    open.pop();
-    if (closed_[cell]) continue;
-    closed_[cell] = 1;
+  while (!open_.empty()) {
+    std::pop_heap(open_.begin(), open_.end(), later);
+    const OpenEntry top = open_.back();
+    open_.pop_back();
+    const int cell = top.cell;
+    if (marks_[cell] == closed_mark) continue;  // a stale entry of a cell already expanded
+    marks_[cell] = closed_mark;
     ++expanded;
     if (cell == goal_cell) return true;
-    const int cx = cell % grid.width, cy = cell / grid.width;
+    const int cx = cell % width, cy = cell / width;
+    // The start cell counts as free whatever the costmap says: the robot is there. The start is
+    // expanded first, so every neighbour taken below is another cell.
+    const double step_here = cell == start_cell ? neutral : step_cost_[costs[cell]];
+    const double g_here = g_[cell];
+    // Cells off the window's border have all neighbours inside: no bounds checks.
+    const bool interior = cx > 0 && cy > 0 && cx < width - 1 && cy < height - 1;
     for (int k = 0; k < neighbours; ++k) {
       const int nx = cx + kDx[k], ny = cy + kDy[k];
-      if (!grid.inBounds(nx, ny)) continue;
-      const int next = grid.index(nx, ny);
-      if (closed_[next] || !traversable(grid, next, start_cell)) continue;
-      const double w = edgeWeight(grid, cell, next);
-      if (w < 0.0) continue;
-      const double g = g_[cell] + w;
-      if (g < g_[next]) {
+      if (!interior || outline) {
+        if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+        if (outline && (nx == 0 || ny == 0 || nx == width - 1 || ny == height - 1)) continue;
+      }
+      const int next = cell + offset[k];
+      const uint32_t mark = marks_[next];
+      if (mark == closed_mark) continue;
+      const double step_next = step_cost_[costs[next]];
+      if (step_next < 0.0) continue;
+      const double g = g_here + 0.5 * (step_here + step_next) * kLength[k];
+      if (mark != open_mark || g < g_[next]) {
         g_[next] = g;
         parent_[next] = cell;
-        open.emplace(g + heuristic(next), next);
+        marks_[next] = open_mark;
+        const double h = heuristic(nx, ny);
+        open_.push_back({g + h, h, next});
+        std::push_heap(open_.begin(), open_.end(), later);
       }
     }
   }
@@ -193,7 +230,7 @@ PlanResult GridPlanner::plan(const CostGridView& grid, const Pose2D& start, cons
     double best_d = kInf;
     const int n = grid.width * grid.height;
     for (int c = 0; c < n; ++c) {
-      if (!closed_[c]) continue;
+      if (!closed(c)) continue;
       const double d = distToGoal(c);
       if (d <= tol && d < best_d) {
         best_d = d;

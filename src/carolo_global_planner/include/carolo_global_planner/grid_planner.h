@@ -89,10 +89,23 @@ class GridPlanner {
   void smooth(const carolo_nav_core::CostGridView& grid, std::vector<Pose2D>& poses) const;
   void orient(std::vector<Pose2D>& poses, const Pose2D& start, const Pose2D& goal) const;
 
+  // Starts a search over n cells: a new generation of marks_, so no per-call pass over the grid.
+  void beginSearch(int n);
+  bool closed(int cell) const { return marks_[cell] == closed_mark_; }
+
+  struct OpenEntry {
+    double f;  // g + heuristic
+    double h;  // heuristic: among equal f the deeper node (smaller h) first, fewer expansions on ties
+    int cell;
+  };
+
   PlannerParams params_;
-  std::vector<double> g_;
-  std::vector<int> parent_;
-  std::vector<uint8_t> closed_;
+  double step_cost_[256];     // stepCost of every cost value (negative: blocked)
+  std::vector<double> g_;     // valid where marks_ is the current generation's open or closed mark
+  std::vector<int> parent_;   // likewise
+  std::vector<uint32_t> marks_;
+  uint32_t open_mark_ = 0, closed_mark_ = 1;
+  std::vector<OpenEntry> open_;  // binary heap (lazy deletion: stale entries are skipped when popped)
   int start_cell_ = -1;
 };
 

@@ -159,6 +159,8 @@ class PlanarEkf:
     def correct(self, m: Measurement) -> tuple[bool, float]:
         """Fuse m unless its squared Mahalanobis distance reaches threshold²; (accepted, distance²)."""
         idx = m.indices
+        if len(idx) == 1:
+            return self._correct_scalar(m)
         r = np.array(m.covariance, dtype=float)
         diag = np.abs(np.diagonal(r))
         np.fill_diagonal(r, np.maximum(diag, MIN_MEASUREMENT_VARIANCE))
@@ -175,10 +177,33 @@ class PlanarEkf:
         gain = pht @ s_inv
         self.state += gain @ innovation
         self.state[YAW] = wrap_angle(self.state[YAW])
-        # Joseph form keeps P symmetric positive definite even with a suboptimal gain.
-        ikh = self._identity.copy()
-        ikh[:, idx] -= gain
-        self.covariance = ikh @ p @ ikh.T + gain @ r @ gain.T
+        # Joseph form (I - KH) P (I - KH)^T + K R K^T keeps P symmetric positive definite even with a
+        # suboptimal gain; with H selecting idx, (I - KH) P = P - K P[idx] and A (I - KH)^T = A - A[:, idx] K^T.
+        a = p - gain @ p[idx, :]
+        self.covariance = a - a[:, idx] @ gain.T + gain @ r @ gain.T
+        return True, distance2
+
+    def _correct_scalar(self, m: Measurement) -> tuple[bool, float]:
+        """correct() for a measurement of one variable: S, the gain and the Joseph form without matrices."""
+        i = int(m.indices[0])
+        r = max(abs(float(m.covariance[0, 0])), MIN_MEASUREMENT_VARIANCE)
+        state = self.state
+        innovation = float(m.values[0]) - float(state[i])
+        if i == YAW:
+            innovation = wrap_angle(innovation)
+        p = self.covariance
+        s = float(p[i, i]) + r
+        distance2 = innovation * innovation / s
+        if distance2 >= m.mahalanobis_threshold * m.mahalanobis_threshold:
+            return False, distance2
+        gain = p[:, i] / s
+        state += gain * innovation
+        state[YAW] = wrap_angle(state[YAW])
+        column = gain[:, None]
+        a = p - column * p[i]
+        a -= a[:, i, None] * gain
+        a += column * (r * gain)
+        self.covariance = a
         return True, distance2
 
 

@@ -13,7 +13,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-from carolo_course.geometry import matrix_to_yaw, quat_to_matrix, wrap_angle
+from carolo_course.geometry import matrix_to_yaw, wrap_angle
 
 from carolo_localization.ekf import (
     RL_TO_STATE,
@@ -70,6 +70,44 @@ def _rotate_cov3(rotation: np.ndarray, cov9: Sequence[float]) -> np.ndarray:
     return _rotate_covariance(rotation, np.asarray(cov9, dtype=float).reshape(3, 3))
 
 
+def _rotated_variance(rotation: np.ndarray, cov9: Sequence[float], row: int) -> float:
+    """(R C R^T)[row, row] of a 3x3 covariance; the general path when an entry is not finite."""
+    if not math.isfinite(sum(cov9)):
+        return float(_rotate_cov3(rotation, cov9)[row, row])
+    r0, r1, r2 = (float(v) for v in rotation[row])
+    c = cov9
+    return (
+        r0 * (r0 * c[0] + r1 * c[1] + r2 * c[2])
+        + r1 * (r0 * c[3] + r1 * c[4] + r2 * c[5])
+        + r2 * (r0 * c[6] + r1 * c[7] + r2 * c[8])
+    )
+
+
+def _quat_matrix(q: Sequence[float]) -> np.ndarray:
+    """quat_to_matrix of a valid quaternion (x, y, z, w) without scipy (normalised like it)."""
+    x, y, z, w = (float(c) for c in q)
+    n = math.sqrt(x * x + y * y + z * z + w * w)
+    x, y, z, w = x / n, y / n, z / n, w / n
+    return np.array(
+        [
+            [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - z * w), 2.0 * (x * z + y * w)],
+            [2.0 * (x * y + z * w), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - x * w)],
+            [2.0 * (x * z - y * w), 2.0 * (y * z + x * w), 1.0 - 2.0 * (x * x + y * y)],
+        ]
+    )
+
+
+# Below this distance of |R[2, 0]| from 1 (pitch near +-90 deg) the yaw is left to scipy's gimbal-lock rule.
+_GIMBAL_MARGIN = 1e-6
+
+
+def _matrix_yaw(rotation: np.ndarray) -> float:
+    """matrix_to_yaw (first z-y'-x'' Euler angle) without scipy away from gimbal lock."""
+    if 1.0 - abs(float(rotation[2, 0])) < _GIMBAL_MARGIN:
+        return matrix_to_yaw(rotation)
+    return math.atan2(float(rotation[1, 0]), float(rotation[0, 0]))
+
+
 def _rotate_covariance(rotation: np.ndarray, cov: np.ndarray) -> np.ndarray:
     """R C R^T; a variance that depends on a non-finite input entry comes out NaN (so it is dropped)."""
     bad = ~np.isfinite(cov)
@@ -115,8 +153,8 @@ def _measurement(
     if not keep:
         return None
     ci = [cov_index[rl] for rl in keep]
-    sub = cov[np.ix_(ci, ci)]
-    if not np.all(np.isfinite(sub)):
+    sub = cov[ci][:, ci]
+    if not np.isfinite(sub).all():
         sub = np.diag(np.diagonal(sub))
     return Measurement(
         stamp,
@@ -126,6 +164,24 @@ def _measurement(
         sub,
         threshold,
     )
+
+
+_STATE_INDEX = {rl: np.array([state]) for rl, state in RL_TO_STATE.items()}
+
+
+def _scalar_measurement(
+    source: str, stamp: float, rl: int, value: float, var: float, threshold: float, problems: list[Problem]
+) -> Measurement | None:
+    """_measurement of one field (robot_localization index rl) with its variance."""
+    if not math.isfinite(value) or not math.isfinite(var):
+        problems.append(
+            Problem(
+                f"{source} {RL_VARIABLES[rl]} nonfinite",
+                f"{source}: {RL_VARIABLES[rl]} = {value}, variance {var}: non-finite field dropped",
+            )
+        )
+        return None
+    return Measurement(stamp, source, _STATE_INDEX[rl], np.array([value]), np.array([[var]]), threshold)
 
 
 class OdometryConverter:
@@ -139,6 +195,8 @@ class OdometryConverter:
         self._previous_pose: tuple[float, tuple[float, float, float], np.ndarray] | None = None
         self._pose_fields = config.fused(0, 1, 5)
         self._twist_fields = config.fused(6, 7, 11)
+        # The twist transforms of the last resolved frame (the resolver returns the same pose object).
+        self._twist_frame: tuple[object, np.ndarray, np.ndarray] | None = None
 
     def convert(
         self,
@@ -178,7 +236,7 @@ class OdometryConverter:
         out: Conversion,
     ) -> None:
         name = self.config.name
-        yaw = matrix_to_yaw(quat_to_matrix(orientation)) if _valid_quaternion(orientation) else math.nan
+        yaw = _matrix_yaw(_quat_matrix(orientation)) if _valid_quaternion(orientation) else math.nan
         pose = (float(position[0]), float(position[1]), yaw)
         cov = np.asarray(pose_covariance, dtype=float).reshape(6, 6)
         if self.config.relative:
@@ -263,19 +321,10 @@ class OdometryConverter:
                 )
             )
             return
-        rotation, translation = frame
-        # Rigid body: the sensor point moves with v_base + omega x r, so remove the lever-arm term:
-        # v_base = R v + [r]x R omega, omega_base = R omega.
-        transform = np.zeros((6, 6))
-        transform[:3, :3] = rotation
-        transform[:3, 3:] = _skew(translation) @ rotation
-        transform[3:, 3:] = rotation
-        raw = np.concatenate([np.asarray(linear, dtype=float), np.asarray(angular, dtype=float)])
+        transform, rot6 = self._twist_transforms(frame)
+        raw = np.array([*linear, *angular], dtype=float)
         moved = _transform_finite(transform, raw)
         velocity, omega = moved[:3], moved[3:]
-        rot6 = np.zeros((6, 6))
-        rot6[:3, :3] = rotation
-        rot6[3:, 3:] = rotation
         cov = _rotate_covariance(rot6, np.asarray(twist_covariance, dtype=float).reshape(6, 6))
         twist = {6: velocity[0], 7: velocity[1], 11: omega[2]}
         values = {rl: float(twist[rl]) for rl in self._twist_fields}
@@ -290,6 +339,25 @@ class OdometryConverter:
         )
         if m is not None:
             out.measurements.append(m)
+
+
+    def _twist_transforms(self, frame: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+        """The 6x6 twist transform and the 6x6 rotation of a frame pose, kept for the next message."""
+        cached = self._twist_frame
+        if cached is not None and cached[0] is frame:
+            return cached[1], cached[2]
+        rotation, translation = frame
+        # Rigid body: the sensor point moves with v_base + omega x r, so remove the lever-arm term:
+        # v_base = R v + [r]x R omega, omega_base = R omega.
+        transform = np.zeros((6, 6))
+        transform[:3, :3] = rotation
+        transform[:3, 3:] = _skew(translation) @ rotation
+        transform[3:, 3:] = rotation
+        rot6 = np.zeros((6, 6))
+        rot6[:3, :3] = rotation
+        rot6[3:, 3:] = rotation
+        self._twist_frame = (frame, transform, rot6)
+        return transform, rot6
 
 
 class ImuConverter:
@@ -328,20 +396,17 @@ class ImuConverter:
         mask = self.config.mask
         # orientation_covariance[0] == -1 is the sensor_msgs/Imu convention for "no orientation".
         has_orientation = orientation_covariance[0] != -1.0
-        world_imu = quat_to_matrix(orientation) if _valid_quaternion(orientation) else None
+        world_imu = _quat_matrix(orientation) if _valid_quaternion(orientation) else None
         if mask[5] and has_orientation:
             self._orientation(stamp, world_imu, mount, orientation_covariance, out)
         if mask[11] and angular_velocity_covariance[0] != -1.0:
             omega = _transform_finite(mount, np.asarray(angular_velocity, dtype=float))
-            cov = _rotate_cov3(mount, angular_velocity_covariance)
-            full = np.zeros((6, 6))
-            full[5, 5] = cov[2, 2]
-            m = _measurement(
+            m = _scalar_measurement(
                 f"{name} twist",
                 stamp,
-                {11: float(omega[2])},
-                full,
-                {11: 5},
+                11,
+                float(omega[2]),
+                _rotated_variance(mount, angular_velocity_covariance, 2),
                 self.config.twist_rejection_threshold,
                 out.problems,
             )
@@ -369,14 +434,12 @@ class ImuConverter:
         out: Conversion,
     ) -> None:
         name = self.config.name
-        yaw = matrix_to_yaw(world_imu @ mount.T) if world_imu is not None else math.nan
-        var = _rotate_cov3(mount, covariance)[2, 2]
+        yaw = _matrix_yaw(world_imu @ mount.T) if world_imu is not None else math.nan
+        var = _rotated_variance(mount, covariance, 2)
         if self.config.relative and math.isfinite(yaw):
             if self._first_yaw is None:
                 self._first_yaw = yaw
             yaw = wrap_angle(yaw - self._first_yaw)
-        cov = np.zeros((6, 6))
-        cov[5, 5] = var
         if self.config.differential:
             previous = self._previous_yaw
             if math.isfinite(yaw):
@@ -384,25 +447,18 @@ class ImuConverter:
             if previous is None or not math.isfinite(yaw) or stamp <= previous[0]:
                 return
             dt = stamp - previous[0]
-            cov[5, 5] = (var + previous[2]) / (dt * dt)
-            m = _measurement(
+            m = _scalar_measurement(
                 f"{name} pose",
                 stamp,
-                {11: wrap_angle(yaw - previous[1]) / dt},
-                cov,
-                {11: 5},
+                11,
+                wrap_angle(yaw - previous[1]) / dt,
+                (var + previous[2]) / (dt * dt),
                 self.config.pose_rejection_threshold,
                 out.problems,
             )
         else:
-            m = _measurement(
-                f"{name} pose",
-                stamp,
-                {5: yaw},
-                cov,
-                {5: 5},
-                self.config.pose_rejection_threshold,
-                out.problems,
+            m = _scalar_measurement(
+                f"{name} pose", stamp, 5, yaw, var, self.config.pose_rejection_threshold, out.problems
             )
         if m is not None:
             out.measurements.append(m)
