@@ -16,8 +16,9 @@ def gtest_binaries() -> list[Path]:
 
 
 def gtest_sources() -> list[Path]:
-    """Source files that declare gtests: each package with one must have built a binary."""
-    return sorted(p for p in (WS / "src").glob("*/test/*.cpp") if "TEST" in p.read_text())
+    """gtest sources that run without a master (test/test_*.cpp; rostest gtests are test/rt_*.cpp):
+    each package with one must have built a binary."""
+    return sorted(p for p in (WS / "src").glob("*/test/test_*.cpp") if "TEST" in p.read_text())
 
 
 BINARIES = gtest_binaries()

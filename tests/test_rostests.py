@@ -22,9 +22,10 @@ def test_every_rostest_is_registered_with_add_rostest() -> None:
     missing = []
     for launch in TEST_FILES:
         cmake = (launch.parents[1] / "CMakeLists.txt").read_text()
-        if not re.search(rf"add_rostest\(\s*test/{re.escape(launch.name)}[\s)]", cmake):
+        name = re.escape(launch.name)
+        if not re.search(rf"add_rostest\(\s*test/{name}[\s)]|add_rostest_gtest\(\s*\S+\s+test/{name}[\s)]", cmake):
             missing.append(str(launch.relative_to(WS)))
-    assert not missing, "not registered with add_rostest(test/<name>.test): " + ", ".join(missing)
+    assert not missing, "not registered with add_rostest(test/<name>.test) or add_rostest_gtest: " + ", ".join(missing)
 
 
 @pytest.mark.parametrize("launch", TEST_FILES, ids=[f"{p.parent.parent.name}/{p.name}" for p in TEST_FILES])

@@ -41,6 +41,6 @@ if(CATKIN_ENABLE_TESTING)
 
   # The plugin's initialize on a parameter server: a bad value stops it with the parameter's name.
   find_package(rostest REQUIRED)
-  add_rostest_gtest(test_global_planner_params test/global_planner_params.test test/test_global_planner_params.cpp)
-  target_link_libraries(test_global_planner_params carolo_global_planner ${catkin_LIBRARIES})
+  add_rostest_gtest(rt_global_planner_params test/global_planner_params.test test/rt_global_planner_params.cpp)
+  target_link_libraries(rt_global_planner_params carolo_global_planner ${catkin_LIBRARIES})
 endif()

@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.10)
 project(carolo_params)
-find_package(catkin REQUIRED COMPONENTS roscpp)
+find_package(catkin REQUIRED COMPONENTS roscpp xmlrpcpp)
 catkin_python_setup()
-catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS roscpp)
+catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS roscpp xmlrpcpp)
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

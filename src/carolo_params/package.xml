@@ -10,6 +10,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
+  <depend>xmlrpcpp</depend>
   <exec_depend>rospy</exec_depend>
   <test_depend>python3-pytest</test_depend>
 </package>

@@ -69,6 +69,6 @@ if(CATKIN_ENABLE_TESTING)
 
   # The plugin's initialize on a parameter server: a bad value stops it with the parameter's name.
   find_package(rostest REQUIRED)
-  add_rostest_gtest(test_teb_plugin_params test/teb_plugin_params.test test/test_teb_plugin_params.cpp)
-  target_link_libraries(test_teb_plugin_params carolo_teb_planner ${catkin_LIBRARIES})
+  add_rostest_gtest(rt_teb_plugin_params test/teb_plugin_params.test test/rt_teb_plugin_params.cpp)
+  target_link_libraries(rt_teb_plugin_params carolo_teb_planner ${catkin_LIBRARIES})
 endif()

@@ -23,6 +23,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -120,8 +121,9 @@ RL_RATES = Rates("robot_localization", imu=30.0, odom=10.0, output=30.0)
 STACK_RATES = Rates("stack", imu=100.0, odom=50.0, output=50.0)
 
 
-def bench_node(seconds: float, rates: Rates, runs: int) -> dict:
-    """`runs` live replays at `rates`, each with a fresh node; figures with min/median/max over the runs."""
+def bench_node(seconds: float, configurations: Sequence[Rates], runs: int) -> list[dict]:
+    """For each configuration `runs` live replays, each with a fresh node (one roscore and one replay node,
+    as rospy initialises once per process); figures with min/median/max over the runs."""
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_HOSTNAME="127.0.0.1")
     env.pop("ROS_IP", None)
@@ -133,6 +135,7 @@ def bench_node(seconds: float, rates: Rates, runs: int) -> dict:
         stderr=subprocess.DEVNULL,
         start_new_session=True,
     )
+    results = []
     try:
         import rosgraph
 
@@ -142,17 +145,23 @@ def bench_node(seconds: float, rates: Rates, runs: int) -> dict:
                 raise RuntimeError("roscore did not come up within 30 s")
             time.sleep(0.2)
         subprocess.run(["rosparam", "load", str(CONFIG), "/ekf_se"], env=env, check=True)
-        # The output rate of this configuration instead of the deployed `frequency` (by name, visibly).
-        subprocess.run(["rosparam", "set", "/ekf_se/frequency", str(rates.output)], env=env, check=True)
         replay = Replay()
-        per_run = [_run_node(env, replay, seconds, rates) for _ in range(runs)]
+        for rates in configurations:
+            # The output rate of this configuration instead of the deployed `frequency` (by name, visibly).
+            subprocess.run(["rosparam", "set", "/ekf_se/frequency", str(rates.output)], env=env, check=True)
+            per_run = [_run_node(env, replay, seconds, rates) for _ in range(runs)]
+            results.append(_summary(rates, per_run))
     finally:
         os.killpg(core.pid, signal.SIGINT)
         try:
             core.wait(10)
         except subprocess.TimeoutExpired:
             os.killpg(core.pid, signal.SIGKILL)
-    result = {"rates": asdict(rates), "runs": per_run}
+    return results
+
+
+def _summary(rates: Rates, per_run: list[dict]) -> dict:
+    result: dict = {"rates": asdict(rates), "runs": per_run}
     for key in ("cpu_ms_per_input_second", "cpu_share_percent", "output_rate_hz"):
         values = sorted(r[key] for r in per_run)
         result[key] = float(np.median(values))
@@ -292,8 +301,7 @@ def main() -> None:
     if not args.skip_node:
         # "node": robot_localization's rates (the goal: <= 15 ms CPU per second of input);
         # "node_stack_rates": the stack's rates, the figures this benchmark reported before.
-        results["node"] = bench_node(args.seconds, RL_RATES, args.runs)
-        results["node_stack_rates"] = bench_node(args.seconds, STACK_RATES, args.runs)
+        results["node"], results["node_stack_rates"] = bench_node(args.seconds, (RL_RATES, STACK_RATES), args.runs)
     c = results["core"]
     print(f"{'figure':58s} {'value':>10s}")
     print(f"{'predict+update median [ms] (goal <= 0.2)':58s} {c['median_ms']:10.4f}")

@@ -9,6 +9,7 @@
 #include <ros/console.h>
 #include <ros/node_handle.h>
 #include <ros/this_node.h>
+#include <xmlrpcpp/XmlRpcValue.h>
 
 #include "carolo_params/check.h"
 
@@ -35,7 +36,7 @@ T read(const ros::NodeHandle& nh, const std::string& name, const T& default_valu
   XmlRpc::XmlRpcValue given;
   nh.getParam(name, given);
   std::ostringstream msg;
-  msg << "parameter '" << nh.resolveName(name) << "' has the wrong type (got " << given.toXml() << ")";
+  msg << "parameter '" << nh.resolveName(name) << "' has the wrong type (got " << given << ")";
   throw ParameterError(msg.str());
 }
 

@@ -42,7 +42,8 @@ TEST(GlobalPlannerParams, OutOfRangeValueStopsInitialize) {
 
 TEST(GlobalPlannerParams, WrongTypeStopsInitialize) {
   EXPECT_EQ(initializeError("bad_type"),
-            "parameter '/test_global_planner_params/bad_type/default_tolerance' has the wrong type");
+            "parameter '/test_global_planner_params/bad_type/default_tolerance' has the wrong type (got "
+            "far)");
 }
 
 int main(int argc, char** argv) {
