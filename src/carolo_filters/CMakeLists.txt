@@ -30,6 +30,8 @@ target_link_libraries(scan_shadow_filter carolo_filters_core ${catkin_LIBRARIES}
 add_dependencies(scan_shadow_filter ${catkin_EXPORTED_TARGETS})
 
 add_executable(bench_shadow_filter bench/bench_shadow_filter.cpp)
+# The benchmark shares the gtest's reader of the robot's lidar (test/robot_lidar.h).
+target_include_directories(bench_shadow_filter PRIVATE test)
 target_link_libraries(bench_shadow_filter carolo_filters_core yaml-cpp)
 target_compile_definitions(bench_shadow_filter PRIVATE ROBOT_CONFIG="${ROBOT_CONFIG}")
 

@@ -28,16 +28,25 @@ add_dependencies(carolo_global_planner ${catkin_EXPORTED_TARGETS})
 add_executable(plan_grid_cli src/plan_grid_cli.cpp)
 target_link_libraries(plan_grid_cli carolo_global_planner_core)
 
+# The road-slalom benchmark (bench/bench_road_slalom.py runs it); its map needs carolo_costmap's inflation.
+add_executable(bench_road_slalom bench/bench_road_slalom.cpp)
+target_link_libraries(bench_road_slalom carolo_global_planner_core ${catkin_LIBRARIES})
+add_dependencies(bench_road_slalom ${catkin_EXPORTED_TARGETS})
+
 install(TARGETS carolo_global_planner_core carolo_global_planner
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS plan_grid_cli RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS plan_grid_cli bench_road_slalom RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS bench/bench_road_slalom.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES bgp_plugin.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_grid_planner test/test_grid_planner.cpp)
   target_link_libraries(test_grid_planner carolo_global_planner_core gtest_main)
+  # The road-slalom map (road_slalom.h, shared with the benchmark): a path to every reachable goal.
+  catkin_add_gtest(test_road_slalom test/test_road_slalom.cpp)
+  target_link_libraries(test_road_slalom carolo_global_planner_core ${catkin_LIBRARIES} gtest_main)
 
   # The plugin's initialize on a parameter server: a bad value stops it with the parameter's name.
   find_package(rostest REQUIRED)

@@ -2,6 +2,8 @@
 
 #include <map_msgs/OccupancyGridUpdate.h>
 
+#include <carolo_costmap/box_union.h>
+
 namespace carolo_costmap {
 namespace {
 std::array<int8_t, 256> makeTranslationTable() {
@@ -51,17 +53,8 @@ Costmap2DPublisher::Costmap2DPublisher(ros::NodeHandle* ros_node, Costmap2D* cos
 
 void Costmap2DPublisher::updateBounds(unsigned int x0, unsigned int xn, unsigned int y0, unsigned int yn) {
   if (xn <= x0 || yn <= y0) return;
-  if (xn_ <= x0_ || yn_ <= y0_) {
-    x0_ = x0;
-    xn_ = xn;
-    y0_ = y0;
-    yn_ = yn;
-    return;
-  }
-  x0_ = std::min(x0, x0_);
-  xn_ = std::max(xn, xn_);
-  y0_ = std::min(y0, y0_);
-  yn_ = std::max(yn, yn_);
+  // Half-open bounds: nothing is pending while xn_ <= x0_ or yn_ <= y0_.
+  uniteBoxes(xn_ <= x0_ || yn_ <= y0_, x0_, y0_, xn_, yn_, x0, y0, xn, yn);
 }
 
 void Costmap2DPublisher::prepareGrid() {

@@ -1,20 +1,20 @@
 #!/usr/bin/env python3
 """costmap_node stops (exit code 2) on invalid parameters with a fatal message naming the parameter.
 
-The test node sets each node's parameters (those under ".." one level above the costmap), runs
-costmap_node under that name and reads its output. The cases are CASES below, or the private
-parameter ~cases ({node: {params: {...}, error: "..."}}) when the .test file sets one, so that
-packages with layer plugins (dynamic_cost_layer) check theirs with this script.
+Each case is one node name: carolo_testing.bad_parameters sets its parameters (the costmap's, and
+those under ".." one level above the costmap), runs costmap_node under that name and checks the exit
+code and the message. The cases are CASES below, or the private parameter ~cases ({node: {params:
+{...}, error: "..."}}) when the .test file sets one, so that packages with layer plugins
+(dynamic_cost_layer) check theirs with this script.
 """
 from __future__ import annotations
 
-import subprocess
 import unittest
 
 import rospy
 import rostest
+from carolo_testing.bad_parameters import check_cases
 
-TIMEOUT = 30.0
 SCAN_LAYER = [{"name": "obstacle_layer", "type": "carolo_costmap::ObstacleLayer"}]
 CASES: dict[str, tuple[dict, str]] = {
     "bad_range": (
@@ -60,6 +60,13 @@ CASES: dict[str, tuple[dict, str]] = {
 }
 
 
+def node_params(params: dict) -> dict[str, object]:
+    """A case's parameters relative to the node's namespace: the costmap's under "costmap", those
+    under ".." (the node's private namespace, one level above the costmap) as they are."""
+    costmap = {key: value for key, value in params.items() if key != ".."}
+    return {"costmap": costmap, **params.get("..", {})}
+
+
 class TestBadParams(unittest.TestCase):
     @classmethod
     def setUpClass(cls) -> None:
@@ -68,19 +75,8 @@ class TestBadParams(unittest.TestCase):
     def test_each_bad_parameter_is_named(self) -> None:
         given = rospy.get_param("~cases", None)
         cases = CASES if given is None else {name: (case["params"], case["error"]) for name, case in given.items()}
-        self.assertTrue(cases)
-        for name, (params, needle) in cases.items():
-            with self.subTest(node=name):
-                costmap = {key: value for key, value in params.items() if key != ".."}
-                rospy.set_param(f"/{name}/costmap", costmap)
-                for key, value in params.get("..", {}).items():
-                    rospy.set_param(f"/{name}/{key}", value)
-                proc = subprocess.run(["rosrun", "carolo_costmap", "costmap_node", f"__name:={name}"],
-                                      capture_output=True, text=True, timeout=TIMEOUT)
-                output = proc.stdout + proc.stderr
-                self.assertEqual(proc.returncode, 2, output)
-                self.assertIn("not starting", output)
-                self.assertIn(needle, output)
+        check_cases(self, "carolo_costmap", "costmap_node",
+                    {name: (node_params(params), needle) for name, (params, needle) in cases.items()})
 
 
 if __name__ == "__main__":

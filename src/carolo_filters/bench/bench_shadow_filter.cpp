@@ -1,6 +1,5 @@
 // Times the shadow filter on one scan of the robot's lidar (the robot config ROBOT_CONFIG, set by CMake)
 // of a piecewise scene with veils; prints one JSON object.
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chrono>
@@ -13,54 +12,19 @@
 #include <vector>
 
 #include "carolo_filters/shadow_filter.h"
-
-namespace {
-/** The robot's lidar: what the filter sees of it. */
-struct Lidar {
-  int samples;
-  double angle_min, angle_max;  // [rad]
-  double range_min, range_max;  // [m]
-};
-
-/** lidar.<key> of the robot config `file`; throws naming file and key if it is missing or not a number. */
-template <typename T>
-T lidarValue(const YAML::Node& config, const std::string& file, const std::string& key) {
-  const YAML::Node value = config["lidar"] ? config["lidar"][key] : YAML::Node();
-  if (!value) throw std::runtime_error("robot config " + file + ": missing key lidar." + key);
-  try {
-    return value.as<T>();
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("robot config " + file + ": key lidar." + key + " is not a number: " + e.what());
-  }
-}
-
-Lidar robotLidar(const std::string& file) {
-  YAML::Node config;
-  try {
-    config = YAML::LoadFile(file);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("robot config " + file + ": cannot be read: " + e.what());
-  }
-  const Lidar lidar{lidarValue<int>(config, file, "samples"), lidarValue<double>(config, file, "angle_min"),
-                    lidarValue<double>(config, file, "angle_max"), lidarValue<double>(config, file, "range_min"),
-                    lidarValue<double>(config, file, "range_max")};
-  if (lidar.samples < 2 || !(lidar.angle_max > lidar.angle_min))
-    throw std::runtime_error("robot config " + file + ": lidar needs samples >= 2 and angle_max > angle_min");
-  return lidar;
-}
-}  // namespace
+#include "robot_lidar.h"
 
 int main() {
-  Lidar lidar;
+  carolo_filters::test::RobotLidar lidar;
   try {
-    lidar = robotLidar(ROBOT_CONFIG);
+    lidar = carolo_filters::test::readRobotLidar(ROBOT_CONFIG);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_shadow_filter: %s\n", e.what());
     return 2;
   }
   const int beams = lidar.samples;
   constexpr int kRepeats = 5000;
-  const double increment = (lidar.angle_max - lidar.angle_min) / (beams - 1);
+  const double increment = lidar.increment();
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::vector<float> scan(beams);

@@ -1,18 +1,17 @@
 #!/usr/bin/env python3
 """scan_shadow_filter stops (exit code 2) on invalid parameters with a fatal message naming the parameter.
 
-The test node sets each node's private parameters, runs scan_shadow_filter under that name and reads
-its output.
+Each case is one node name: carolo_testing.bad_parameters sets its private parameters, runs
+scan_shadow_filter under that name and checks the exit code and the message.
 """
 from __future__ import annotations
 
-import subprocess
 import unittest
 
 import rospy
 import rostest
+from carolo_testing.bad_parameters import check_cases
 
-TIMEOUT = 30.0
 CASES: dict[str, tuple[dict[str, object], str]] = {
     "bad_min_angle": ({"min_angle": -5.0}, "parameter '/bad_min_angle/min_angle' = -5 is outside [0, 90]"),
     "bad_max_angle": ({"max_angle": 200.0}, "parameter '/bad_max_angle/max_angle' = 200 is outside [90, 180]"),
@@ -29,16 +28,7 @@ class TestBadParams(unittest.TestCase):
         rospy.init_node("rt_scan_shadow_filter_bad_params")
 
     def test_each_bad_parameter_is_named(self) -> None:
-        for name, (params, needle) in CASES.items():
-            with self.subTest(node=name):
-                for key, value in params.items():
-                    rospy.set_param(f"/{name}/{key}", value)
-                proc = subprocess.run(["rosrun", "carolo_filters", "scan_shadow_filter", f"__name:={name}"],
-                                      capture_output=True, text=True, timeout=TIMEOUT)
-                output = proc.stdout + proc.stderr
-                self.assertEqual(proc.returncode, 2, output)
-                self.assertIn("not starting", output)
-                self.assertIn(needle, output)
+        check_cases(self, "carolo_filters", "scan_shadow_filter", CASES)
 
 
 if __name__ == "__main__":

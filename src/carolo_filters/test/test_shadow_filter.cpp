@@ -1,7 +1,6 @@
 // The shadow filter against constructed scans (analytic geometry) and a brute-force reference, on the
 // robot's lidar as the robot config ROBOT_CONFIG (set by CMake) describes it.
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <limits>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "carolo_filters/shadow_filter.h"
+#include "robot_lidar.h"
 
 using carolo_filters::ShadowFilter;
 using carolo_filters::ShadowFilterParams;
@@ -29,32 +29,9 @@ struct Lidar {
   double range_max;  // [m]
 };
 
-/** lidar.<key> of the robot config `file`; throws naming file and key if it is missing or not a number. */
-template <typename T>
-T lidarValue(const YAML::Node& config, const std::string& file, const std::string& key) {
-  const YAML::Node value = config["lidar"] ? config["lidar"][key] : YAML::Node();
-  if (!value) throw std::runtime_error("robot config " + file + ": missing key lidar." + key);
-  try {
-    return value.as<T>();
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("robot config " + file + ": key lidar." + key + " is not a number: " + e.what());
-  }
-}
-
 Lidar loadLidar(const std::string& file) {
-  YAML::Node config;
-  try {
-    config = YAML::LoadFile(file);
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error("robot config " + file + ": cannot be read: " + e.what());
-  }
-  const int samples = lidarValue<int>(config, file, "samples");
-  const double angle_min = lidarValue<double>(config, file, "angle_min");
-  const double angle_max = lidarValue<double>(config, file, "angle_max");
-  if (samples < 2 || !(angle_max > angle_min))
-    throw std::runtime_error("robot config " + file + ": lidar needs samples >= 2 and angle_max > angle_min");
-  return {samples, angle_min, (angle_max - angle_min) / (samples - 1), lidarValue<double>(config, file, "range_min"),
-          lidarValue<double>(config, file, "range_max")};
+  const carolo_filters::test::RobotLidar lidar = carolo_filters::test::readRobotLidar(file);
+  return {lidar.samples, lidar.angle_min, lidar.increment(), lidar.range_min, lidar.range_max};
 }
 
 /** The robot's lidar, read once; a test that cannot read it fails with the message naming file and key. */

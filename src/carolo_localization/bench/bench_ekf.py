@@ -7,7 +7,8 @@
    and this process publishing the stream live (wall time) for `--seconds`, `--runs` times with a fresh node;
    CPU time of the node process only (psutil), as ms per second of input and as a share of one core, with
    min/median/max over the runs. Two configurations: "node" at robot_localization's rates (30 Hz IMU, 10 Hz
-   odometry, 30 Hz output; cmd_vel 20 Hz) and "node_stack_rates" (100 Hz IMU, 50 Hz odometry, 50 Hz output).
+   odometry, 30 Hz output, no cmd_vel) and "node_stack_rates" (100 Hz IMU, 50 Hz odometry, 20 Hz cmd_vel,
+   50 Hz output).
 Writes bench-results/ekf.json (workspace root) with the figures and the machine.
 """
 
@@ -109,14 +110,16 @@ class Rates:
     imu: float
     odom: float
     output: float
-    cmd: float = 20.0
+    cmd: float = 20.0  # 0: no cmd_vel
 
     def describe(self) -> str:
-        return f"{self.imu:g} Hz IMU + {self.odom:g} Hz odometry + {self.cmd:g} Hz cmd_vel, {self.output:g} Hz out"
+        cmd = f" + {self.cmd:g} Hz cmd_vel" if self.cmd > 0 else ", no cmd_vel"
+        return f"{self.imu:g} Hz IMU + {self.odom:g} Hz odometry{cmd}, {self.output:g} Hz out"
 
 
-# robot_localization's test data (30 Hz IMU, 10 Hz wheel odometry, 30 Hz output): the goal's configuration.
-RL_RATES = Rates("robot_localization", imu=30.0, odom=10.0, output=30.0)
+# robot_localization's test data (30 Hz IMU, 10 Hz wheel odometry, no control input; 30 Hz output): the
+# goal's configuration.
+RL_RATES = Rates("robot_localization", imu=30.0, odom=10.0, output=30.0, cmd=0.0)
 # The stack's rates (100 Hz IMU, 50 Hz odometry, 50 Hz output as deployed): the figures this benchmark always had.
 STACK_RATES = Rates("stack", imu=100.0, odom=50.0, output=50.0)
 
@@ -239,7 +242,8 @@ class Replay:
         cmd.linear.x, cmd.angular.z = v, w
         warmup = 3.0
         # Each stream on its own period; the next event is the earliest of the three.
-        periods = {"imu": 1.0 / rates.imu, "odom": 1.0 / rates.odom, "cmd": 1.0 / rates.cmd}
+        rate = {"imu": rates.imu, "odom": rates.odom, "cmd": rates.cmd}
+        periods = {stream: 1.0 / hz for stream, hz in rate.items() if hz > 0}
         counts = dict.fromkeys(periods, 0)
         start = time.monotonic()
         cpu0 = wall0 = None

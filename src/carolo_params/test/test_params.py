@@ -1,4 +1,5 @@
 """The Python parameter policy: defaults when unset, errors naming parameter, value and range."""
+import dataclasses
 import math
 
 import pytest
@@ -79,3 +80,25 @@ def test_reconfigure_values_take_type_default_and_range_from_the_cfg_module():
         cp.reconfigure_values(getter({"gain": 6.0}), cfg)
     with pytest.raises(cp.ParameterError, match="'n' must be an integer"):
         cp.reconfigure_values(getter({"n": 2.5}), cfg)
+
+
+@dataclasses.dataclass(frozen=True)
+class _Settings:
+    frame: str = "odom"
+    rate: float = dataclasses.field(default=10.0, metadata=cp.limits(0.0, 100.0, strict_low=True))
+    count: int = dataclasses.field(default=3, metadata=cp.limits(1, 9))
+    verbose: bool = False
+    gain: float = 1.0  # no limits: any finite number
+
+
+def test_settings_dataclass_reads_each_field_with_its_default_and_limits():
+    assert cp.read_settings(getter({}), _Settings) == _Settings()
+    read = cp.read_settings(getter({"frame": "map", "rate": 5, "count": 4.0, "verbose": True, "gain": -7.0}),
+                            _Settings)
+    assert read == _Settings("map", 5.0, 4, True, -7.0)
+    with pytest.raises(cp.ParameterError, match=r"'rate' = 0 is outside \(0, 100\]"):
+        cp.read_settings(getter({"rate": 0}), _Settings)
+    with pytest.raises(cp.ParameterError, match="'count' = 10 is outside"):
+        cp.read_settings(getter({"count": 10}), _Settings)
+    with pytest.raises(cp.ParameterError, match="'frame' must be a string"):  # declaration order: frame first
+        cp.read_settings(getter({"frame": 1, "count": 10}), _Settings)

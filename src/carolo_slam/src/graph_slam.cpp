@@ -227,14 +227,7 @@ bool GraphSlam::searchLoopClosures(int node_index, const std::vector<Eigen::Vect
     Submap& submap = submaps_[candidate.submap];
     Pose2D matched;
     if (!relocalize(candidate.submap, points, node.pose, &matched)) continue;
-    Constraint constraint;
-    constraint.kind = Constraint::Kind::kLoopClosure;
-    constraint.from = candidate.submap;
-    constraint.to = node_index;
-    constraint.relative = submap.pose.inverse() * matched;
-    constraint.translation_weight = options_.loop_closure_translation_weight;
-    constraint.rotation_weight = options_.loop_closure_rotation_weight;
-    constraints_.push_back(constraint);
+    addConstraint(Constraint::Kind::kLoopClosure, candidate.submap, node_index, submap.pose.inverse() * matched);
     ++submap.num_loop_constraints;
     ++num_loop_closures_;
     optimization_pending_ = true;
@@ -247,30 +240,41 @@ bool GraphSlam::searchLoopClosures(int node_index, const std::vector<Eigen::Vect
   return closed;
 }
 
+void GraphSlam::addConstraint(Constraint::Kind kind, int from, int to, const Pose2D& relative) {
+  Constraint constraint;
+  constraint.kind = kind;
+  constraint.from = from;
+  constraint.to = to;
+  constraint.relative = relative;
+  // Each kind has its own weights: how far the optimiser may bend it against the others.
+  switch (kind) {
+    case Constraint::Kind::kIntraSubmap:
+      constraint.translation_weight = options_.intra_submap_translation_weight;
+      constraint.rotation_weight = options_.intra_submap_rotation_weight;
+      break;
+    case Constraint::Kind::kLoopClosure:
+      constraint.translation_weight = options_.loop_closure_translation_weight;
+      constraint.rotation_weight = options_.loop_closure_rotation_weight;
+      break;
+    case Constraint::Kind::kOdometry:
+      constraint.translation_weight = options_.odometry_translation_weight;
+      constraint.rotation_weight = options_.odometry_rotation_weight;
+      break;
+  }
+  constraints_.push_back(constraint);
+}
+
 int GraphSlam::addNode(double stamp, const Pose2D& pose, const Pose2D& odom,
                        const std::vector<Eigen::Vector2d>& points) {
   const int id = static_cast<int>(nodes_.size());
   nodes_.push_back({pose, odom, stamp, {}});
   if (last_odometry_node_ >= 0) {
-    Constraint odometry;
-    odometry.kind = Constraint::Kind::kOdometry;
-    odometry.from = last_odometry_node_;
-    odometry.to = id;
-    odometry.relative = nodes_[last_odometry_node_].odom.inverse() * odom;
-    odometry.translation_weight = options_.odometry_translation_weight;
-    odometry.rotation_weight = options_.odometry_rotation_weight;
-    constraints_.push_back(odometry);
+    addConstraint(Constraint::Kind::kOdometry, last_odometry_node_, id,
+                  nodes_[last_odometry_node_].odom.inverse() * odom);
   }
   if (link_submap_ >= 0) {
     // Leaving localisation: tie the new trajectory to the submap it was localised in.
-    Constraint link;
-    link.kind = Constraint::Kind::kLoopClosure;
-    link.from = link_submap_;
-    link.to = id;
-    link.relative = submaps_[link_submap_].pose.inverse() * pose;
-    link.translation_weight = options_.loop_closure_translation_weight;
-    link.rotation_weight = options_.loop_closure_rotation_weight;
-    constraints_.push_back(link);
+    addConstraint(Constraint::Kind::kLoopClosure, link_submap_, id, submaps_[link_submap_].pose.inverse() * pose);
     link_submap_ = -1;
   }
   last_odometry_node_ = id;
@@ -285,14 +289,7 @@ int GraphSlam::addNode(double stamp, const Pose2D& pose, const Pose2D& odom,
     ++submap.num_inserted;
     submap.nodes.push_back(id);
     nodes_[id].submaps.push_back(s);
-    Constraint intra;
-    intra.kind = Constraint::Kind::kIntraSubmap;
-    intra.from = s;
-    intra.to = id;
-    intra.relative = in_submap;
-    intra.translation_weight = options_.intra_submap_translation_weight;
-    intra.rotation_weight = options_.intra_submap_rotation_weight;
-    constraints_.push_back(intra);
+    addConstraint(Constraint::Kind::kIntraSubmap, s, id, in_submap);
   }
   if (submaps_[active_submaps_.front()].num_inserted >= options_.num_range_data) {
     finishSubmap(active_submaps_.front());

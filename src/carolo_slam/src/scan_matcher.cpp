@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <unordered_set>
 
 namespace carolo_slam {
@@ -164,6 +165,21 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
   auto blend = [&](double sum, size_t count) {
     return (sum + unobserved_value * static_cast<double>(points.size() - count)) / static_cast<double>(points.size());
   };
+  // The blended score of the rotated points shifted by (tx, ty), counting only where `mask` saw; none when
+  // fewer than min_count (or no) points overlap the observed cells. `rotated` is filled by the caller.
+  std::vector<Eigen::Vector2d> rotated(points.size());
+  auto overlapScore = [&](const FloatGrid& values, const MaskGrid& mask, double tx,
+                          double ty) -> std::optional<double> {
+    double sum = 0.0;
+    size_t count = 0;
+    for (const auto& q : rotated) {
+      if (!mask.nearest(q.x() + tx, q.y() + ty)) continue;
+      sum += values.nearest(q.x() + tx, q.y() + ty);
+      ++count;
+    }
+    if (count == 0 || count < min_count) return std::nullopt;
+    return blend(sum, count);
+  };
   double max_range = 0.1;
   for (const auto& p : points) max_range = std::max(max_range, p.norm());
   // Angular step: the farthest point moves about one coarse cell.
@@ -177,7 +193,6 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
     double score;
   };
   std::vector<Candidate> coarse_candidates;
-  std::vector<Eigen::Vector2d> rotated(points.size());
   for (int a = -angular_steps; a <= angular_steps; ++a) {
     const double theta = initial.theta + a * angle_step;
     const Pose2D rotation(0.0, 0.0, theta);
@@ -185,15 +200,8 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
     for (int iy = -linear_steps; iy <= linear_steps; ++iy) {
       for (int ix = -linear_steps; ix <= linear_steps; ++ix) {
         const double tx = initial.x + ix * coarse_step, ty = initial.y + iy * coarse_step;
-        double sum = 0.0;
-        size_t count = 0;
-        for (const auto& q : rotated) {
-          if (!coarse_observed.nearest(q.x() + tx, q.y() + ty)) continue;
-          sum += coarse.nearest(q.x() + tx, q.y() + ty);
-          ++count;
-        }
-        if (count == 0 || count < min_count) continue;
-        coarse_candidates.push_back({Pose2D(tx, ty, normalizeAngle(theta)), blend(sum, count)});
+        const std::optional<double> score = overlapScore(coarse, coarse_observed, tx, ty);
+        if (score) coarse_candidates.push_back({Pose2D(tx, ty, normalizeAngle(theta)), *score});
       }
     }
   }
@@ -214,16 +222,8 @@ SearchResult CorrelativeScanMatcher::search(const SubmapGrid& grid, const std::v
       for (int iy = -fine_linear_steps; iy <= fine_linear_steps; ++iy) {
         for (int ix = -fine_linear_steps; ix <= fine_linear_steps; ++ix) {
           const double tx = start.x + ix * fine_step, ty = start.y + iy * fine_step;
-          double sum = 0.0;
-          size_t count = 0;
-          for (const auto& q : rotated) {
-            if (!observed.nearest(q.x() + tx, q.y() + ty)) continue;
-            sum += fine.nearest(q.x() + tx, q.y() + ty);
-            ++count;
-          }
-          if (count == 0 || count < min_count) continue;
-          const double score = blend(sum, count);
-          if (score > best.score) best = {Pose2D(tx, ty, normalizeAngle(rotation.theta)), score};
+          const std::optional<double> score = overlapScore(fine, observed, tx, ty);
+          if (score && *score > best.score) best = {Pose2D(tx, ty, normalizeAngle(rotation.theta)), *score};
         }
       }
     }

@@ -19,20 +19,15 @@ from sensor_msgs.msg import PointCloud2, PointField
 from std_msgs.msg import Header, String
 from tf2_msgs.msg import TFMessage
 
+from road_scene import road_points
+
 TIMEOUT = 30.0
 SPEED = 0.5  # m/s along x
 
 
-def road_points(robot_x: float) -> list[tuple[float, float, float]]:
-    """Two solid lines and a dashed centre line ahead of the robot, in the robot frame."""
-    points = []
-    for k in range(170):
-        x = 0.3 + 0.01 * k
-        points += [(x, -0.2, 0.0), (x, 0.6, 0.0)]
-        if (robot_x + x) % 0.4 < 0.2:
-            points.append((x, 0.2, 0.0))
-    points.append((float("nan"), 0.0, 0.0))
-    return points
+def road_points_with_nan(robot_x: float) -> list[tuple[float, float, float]]:
+    """The road ahead and one NaN point (slam_node must skip it)."""
+    return road_points(robot_x) + [(float("nan"), 0.0, 0.0)]
 
 
 class Driver:
@@ -56,7 +51,7 @@ class Driver:
         t.transform.rotation.w = 1.0
         self.broadcaster.sendTransform(t)
         header = Header(stamp=now, frame_id="base_footprint")
-        cloud = point_cloud2.create_cloud_xyz32(header, road_points(x))
+        cloud = point_cloud2.create_cloud_xyz32(header, road_points_with_nan(x))
         if self.count % 10 == 5:
             cloud.data = cloud.data[:-5]  # size inconsistent with width * point_step
         elif self.count % 10 == 7:

@@ -16,19 +16,11 @@ from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Header
 from tf2_msgs.msg import TFMessage
 
+from road_scene import road_points
+
 TIMEOUT = 30.0
 START = 100.0  # s of simulated time at the start and after the reset
 SPEED = 0.5
-
-
-def road_points(robot_x: float) -> list[tuple[float, float, float]]:
-    points = []
-    for k in range(170):
-        x = 0.3 + 0.01 * k
-        points += [(x, -0.2, 0.0), (x, 0.6, 0.0)]
-        if (robot_x + x) % 0.4 < 0.2:
-            points.append((x, 0.2, 0.0))
-    return points
 
 
 class TestClockReset(unittest.TestCase):

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace carolo_slam {
@@ -30,6 +32,35 @@ SubmapGrid buildGrid(const SyntheticCircuit& circuit, double s_from, double s_to
   return grid;
 }
 
+// A straight road along x in [x_from, x_to), a point every 2 cm: solid lines at y = -0.2 and 0.6 and, if
+// dashed, a centre line at y = 0.2 dashed 0.2 m on, 0.2 m off from x_from.
+std::vector<Eigen::Vector2d> straightRoad(double x_from, double x_to, bool dashed) {
+  std::vector<Eigen::Vector2d> points;
+  for (double x = x_from; x < x_to; x += 0.02) {
+    points.emplace_back(x, -0.2);
+    points.emplace_back(x, 0.6);
+    if (dashed && std::fmod(x - x_from, 0.4) < 0.2) points.emplace_back(x, 0.2);
+  }
+  return points;
+}
+
+// The worst translation and rotation error of a test's matches against ground truth.
+struct WorstError {
+  double translation = 0.0, rotation = 0.0;
+
+  void add(const Pose2D& pose, const Pose2D& truth) {
+    translation = std::max(translation, translationDistance(pose, truth));
+    rotation = std::max(rotation, angleDistance(pose, truth));
+  }
+  // Prints the figures (which matcher, from which start offsets) and checks them against the thresholds.
+  void expectGood(const char* matcher, const char* offsets) const {
+    std::printf("[ figures  ] %s worst error from %s offsets: %.4f m, %.5f rad\n", matcher, offsets, translation,
+                rotation);
+    EXPECT_LT(translation, kMaxTranslationError);
+    EXPECT_LT(rotation, kMaxRotationError);
+  }
+};
+
 TEST(CeresScanMatcher, RecoversKnownOffsetsInACurve) {
   SyntheticCircuit circuit;
   std::mt19937 rng(1);
@@ -40,7 +71,7 @@ TEST(CeresScanMatcher, RecoversKnownOffsetsInACurve) {
   options.rotation_weight = 0.0;
   options.max_num_iterations = 30;
   const CeresScanMatcher matcher(options);
-  double worst_translation = 0.0, worst_rotation = 0.0;
+  WorstError worst;
   const double offsets[][3] = {{0.05, 0.0, 0.0},   {0.0, -0.05, 0.0},    {0.0, 0.0, 0.05},    {-0.04, 0.03, -0.03},
                                {0.03, 0.04, 0.04}, {-0.05, -0.02, 0.02}, {0.02, -0.05, -0.05}};
   for (double s : {8.0, 9.0, 10.0}) {
@@ -49,31 +80,18 @@ TEST(CeresScanMatcher, RecoversKnownOffsetsInACurve) {
     for (const auto& o : offsets) {
       const Pose2D start(truth.x + o[0], truth.y + o[1], truth.theta + o[2]);
       const MatchResult result = matcher.match(grid.likelihood(), scan, start, start);
-      worst_translation = std::max(worst_translation, translationDistance(result.pose, truth));
-      worst_rotation = std::max(worst_rotation, angleDistance(result.pose, truth));
+      worst.add(result.pose, truth);
       EXPECT_GT(result.score, 0.6);
     }
   }
-  std::printf("[ figures  ] Ceres matcher worst error from 5 cm / 0.05 rad offsets: %.4f m, %.5f rad\n",
-              worst_translation, worst_rotation);
-  EXPECT_LT(worst_translation, kMaxTranslationError);
-  EXPECT_LT(worst_rotation, kMaxRotationError);
+  worst.expectGood("Ceres matcher", "5 cm / 0.05 rad");
 }
 
 TEST(CeresScanMatcher, PriorHoldsTheUnobservableDirection) {
   // Solid lines only along a straight: nothing fixes the position along the road but the prior.
   SubmapGrid grid(0.025, 0.04);
-  std::vector<Eigen::Vector2d> lines;
-  for (double x = -1.0; x < 6.0; x += 0.02) {
-    lines.emplace_back(x, -0.2);
-    lines.emplace_back(x, 0.6);
-  }
-  grid.insert(lines, Eigen::Vector2d::Zero());
-  std::vector<Eigen::Vector2d> scan;
-  for (double x = 0.3; x < 2.0; x += 0.02) {
-    scan.emplace_back(x, -0.2);
-    scan.emplace_back(x, 0.6);
-  }
+  grid.insert(straightRoad(-1.0, 6.0, false), Eigen::Vector2d::Zero());
+  const std::vector<Eigen::Vector2d> scan = straightRoad(0.3, 2.0, false);
   const CeresScanMatcher matcher{CeresMatcherOptions()};
   const Pose2D prior(1.0, 0.03, 0.0);
   const MatchResult result = matcher.match(grid.likelihood(), scan, prior, prior);
@@ -90,7 +108,7 @@ TEST(CorrelativeScanMatcher, FindsLargeOffsetsAndRefines) {
   CeresMatcherOptions refine_options;
   refine_options.translation_weight = refine_options.rotation_weight = 0.0;
   const CeresScanMatcher refine(refine_options);
-  double worst_translation = 0.0, worst_rotation = 0.0;
+  WorstError worst;
   for (double s : {8.0, 9.5}) {
     const Pose2D truth = circuit.robotPose(s);
     const auto scan = circuit.scan(truth, &rng);
@@ -99,25 +117,16 @@ TEST(CorrelativeScanMatcher, FindsLargeOffsetsAndRefines) {
       const SearchResult found = search.search(grid, scan, start);
       ASSERT_TRUE(found.found) << "score " << found.score << " runner-up " << found.runner_up_score;
       const MatchResult refined = refine.match(grid.likelihood(), voxelFilter(scan, 0.05, 400), found.pose, found.pose);
-      worst_translation = std::max(worst_translation, translationDistance(refined.pose, truth));
-      worst_rotation = std::max(worst_rotation, angleDistance(refined.pose, truth));
+      worst.add(refined.pose, truth);
     }
   }
-  std::printf("[ figures  ] correlative + Ceres worst error from 0.7 m / 0.25 rad offsets: %.4f m, %.5f rad\n",
-              worst_translation, worst_rotation);
-  EXPECT_LT(worst_translation, kMaxTranslationError);
-  EXPECT_LT(worst_rotation, kMaxRotationError);
+  worst.expectGood("correlative + Ceres", "0.7 m / 0.25 rad");
 }
 
 TEST(CorrelativeScanMatcher, RefusesAmbiguousStraight) {
   // Periodic dashes between solid lines: shifted by a dash period the scan fits as well.
   SubmapGrid grid(0.025, 0.04);
-  std::vector<Eigen::Vector2d> lines;
-  for (double x = -2.0; x < 8.0; x += 0.02) {
-    lines.emplace_back(x, -0.2);
-    lines.emplace_back(x, 0.6);
-    if (std::fmod(x + 2.0, 0.4) < 0.2) lines.emplace_back(x, 0.2);
-  }
+  const std::vector<Eigen::Vector2d> lines = straightRoad(-2.0, 8.0, true);
   grid.insert(lines, Eigen::Vector2d::Zero());
   grid.buildCoarse(4);
   std::vector<Eigen::Vector2d> scan;

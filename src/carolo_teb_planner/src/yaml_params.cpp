@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <regex>
@@ -221,6 +222,17 @@ carolo_params::ParameterError wrongType(const std::string& full_name, const char
                                        ", got " + describe(l.value) + lineOf(*l.node));
 }
 
+// The value of name below ns_node if it is set (nullopt if not); a ParameterError naming the parameter and
+// `expected` if its type is none of `accepted`.
+std::optional<Value> typedValue(const YAML::Node& ns_node, const YamlParams& params, const std::string& name,
+                                std::initializer_list<Value::Type> accepted, const char* expected) {
+  const Lookup l = lookup(ns_node, name);
+  if (!l.node) return std::nullopt;
+  if (std::find(accepted.begin(), accepted.end(), l.value.type) == accepted.end())
+    throw wrongType(params.prefix() + "/" + name, expected, l);
+  return l.value;
+}
+
 }  // namespace
 
 YamlParams::YamlParams(std::shared_ptr<const YAML::Node> ns_node, std::string ns, std::string origin)
@@ -259,36 +271,27 @@ bool YamlParams::has(const std::string& name) const {
 }
 
 bool YamlParams::get(const std::string& name, double& value) const {
-  const Lookup l = lookup(*ns_node_, name);
-  if (!l.node) return false;
-  if (l.value.type != Value::Type::kDouble && l.value.type != Value::Type::kInt)
-    throw wrongType(prefix() + "/" + name, "a double", l);
-  value = l.value.d;  // an int is a double, as in carolo_params::read
-  return true;
+  const auto v = typedValue(*ns_node_, *this, name, {Value::Type::kDouble, Value::Type::kInt}, "a double");
+  if (v) value = v->d;  // an int is a double, as in carolo_params::read
+  return v.has_value();
 }
 
 bool YamlParams::get(const std::string& name, int& value) const {
-  const Lookup l = lookup(*ns_node_, name);
-  if (!l.node) return false;
-  if (l.value.type != Value::Type::kInt) throw wrongType(prefix() + "/" + name, "an int", l);
-  value = l.value.i;
-  return true;
+  const auto v = typedValue(*ns_node_, *this, name, {Value::Type::kInt}, "an int");
+  if (v) value = v->i;
+  return v.has_value();
 }
 
 bool YamlParams::get(const std::string& name, bool& value) const {
-  const Lookup l = lookup(*ns_node_, name);
-  if (!l.node) return false;
-  if (l.value.type != Value::Type::kBool) throw wrongType(prefix() + "/" + name, "a bool", l);
-  value = l.value.b;
-  return true;
+  const auto v = typedValue(*ns_node_, *this, name, {Value::Type::kBool}, "a bool");
+  if (v) value = v->b;
+  return v.has_value();
 }
 
 bool YamlParams::get(const std::string& name, std::string& value) const {
-  const Lookup l = lookup(*ns_node_, name);
-  if (!l.node) return false;
-  if (l.value.type != Value::Type::kString) throw wrongType(prefix() + "/" + name, "a string", l);
-  value = l.value.text;
-  return true;
+  const auto v = typedValue(*ns_node_, *this, name, {Value::Type::kString}, "a string");
+  if (v) value = v->text;
+  return v.has_value();
 }
 
 std::vector<Eigen::Vector2d> YamlParams::readPoints(const std::string& name) const {

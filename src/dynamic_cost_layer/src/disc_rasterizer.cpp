@@ -3,19 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <carolo_costmap/box_union.h>
+
 namespace dynamic_cost_layer {
 void CellBounds::include(int i0, int j0, int i1, int j1) {
-  if (empty()) {
-    min_i = i0;
-    min_j = j0;
-    max_i = i1;
-    max_j = j1;
-    return;
-  }
-  min_i = std::min(min_i, i0);
-  min_j = std::min(min_j, j0);
-  max_i = std::max(max_i, i1);
-  max_j = std::max(max_j, j1);
+  carolo_costmap::uniteBoxes(empty(), min_i, min_j, max_i, max_j, i0, j0, i1, j1);
 }
 
 double squaredRadiusInCells(double radius, double resolution) {

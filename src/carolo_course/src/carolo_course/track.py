@@ -16,7 +16,7 @@ import numpy as np
 
 from carolo_course.faults import FAULT_SCHEMA, Fault
 from carolo_course.geometry import wrap_angle
-from carolo_course.roadside import ROADSIDE_SCHEMA, RoadsideObject, parse_roadside, roadside_problem
+from carolo_course.roadside import ROADSIDE_SCHEMA, Block, RoadsideObject, parse_roadside, roadside_problem
 from carolo_course.schema import Schema, SchemaError, read_yaml, validate, with_defaults
 
 PKG_DIR = Path(__file__).resolve().parents[2]
@@ -247,12 +247,13 @@ class Obstacle:
     y: float = 0.0
     yaw: float = 0.0
 
+    def block(self) -> Block:
+        """The obstacle's box as it stands on the road."""
+        return Block(self.x, self.y, self.yaw, self.length, self.width, self.height)
+
     def corners(self) -> np.ndarray:
         """Footprint corners (4×2) in the world frame."""
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        hl, hw = self.length / 2, self.width / 2
-        local = np.array([[hl, hw], [-hl, hw], [-hl, -hw], [hl, -hw]])
-        return local @ np.array([[c, s], [-s, c]]) + np.array([self.x, self.y])
+        return self.block().corners()
 
 
 @dataclass

@@ -100,9 +100,9 @@ class GridPlanner {
   };
 
   PlannerParams params_;
-  double step_cost_[256];     // stepCost of every cost value (negative: blocked)
-  std::vector<double> g_;     // valid where marks_ is the current generation's open or closed mark
-  std::vector<int> parent_;   // likewise
+  double step_cost_[256];    // stepCost of every cost value (negative: blocked)
+  std::vector<double> g_;    // valid where marks_ is the current generation's open or closed mark
+  std::vector<int> parent_;  // likewise
   std::vector<uint32_t> marks_;
   uint32_t open_mark_ = 0, closed_mark_ = 1;
   std::vector<OpenEntry> open_;  // binary heap (lazy deletion: stale entries are skipped when popped)

@@ -3,7 +3,8 @@
 // curved two-lane road (radius 4 m, lanes 0.9 m wide) with lethal borders, two 0.3 x 0.3 m obstacles on
 // alternating lanes (right lane 1.2 m ahead, left lane 2.6 m ahead: a lane change and back) and the
 // deployed global costmap's inflation (carolo_bringup/config/navigation.yaml: robot_radius 0.18,
-// inflation_radius 0.4, cost_scaling_factor 5.0). Off the road the window is free space.
+// inflation_radius 0.4, cost_scaling_factor 5.0). Off the road the window is unknown (255, unseen),
+// as in carolo_navigation's planner benchmark.
 #pragma once
 
 #include <cmath>
@@ -40,7 +41,7 @@ struct Map {
   Pose2D start = onLane(0.0, -kLaneOffset);
   Pose2D lane_goal = onLane(4.0, -kLaneOffset);  // PoseFinder's goal distance, behind both obstacles
   Pose2D corner_start{kOriginX + 0.1, kOriginY + 0.1, 0.0};
-  Pose2D corner_goal{kOriginX + kCells * kResolution - 0.1, kOriginY + kCells * kResolution - 0.1, 0.0};
+  Pose2D corner_goal{kOriginX + kCells * kResolution - 0.1, kOriginY + kCells* kResolution - 0.1, 0.0};
 
   carolo_nav_core::CostGridView grid() const { return {kCells, kCells, kResolution, kOriginX, kOriginY, costs.data()}; }
   carolo_nav_core::CostGridView openGrid() const {
@@ -63,7 +64,10 @@ inline Map makeMap() {
         const double across = -std::sin(o.yaw) * dx + std::cos(o.yaw) * dy;
         lethal = lethal || (std::abs(along) < 0.15 && std::abs(across) < 0.15);
       }
-      if (lethal) costmap.setCost(mx, my, carolo_nav_core::kLethalObstacle);
+      if (lethal)
+        costmap.setCost(mx, my, carolo_nav_core::kLethalObstacle);
+      else if (std::abs(lateral) > kHalfWidth)
+        costmap.setCost(mx, my, carolo_nav_core::kNoInformation);
     }
   }
   carolo_costmap::Inflater inflater;

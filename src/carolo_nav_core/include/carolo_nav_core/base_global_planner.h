@@ -6,9 +6,7 @@
 
 #include <geometry_msgs/PoseStamped.h>
 
-namespace carolo_costmap {
-class Costmap2DROS;
-}
+#include "carolo_nav_core/plugin_types.h"
 
 namespace carolo_nav_core {
 

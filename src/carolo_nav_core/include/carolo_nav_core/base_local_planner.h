@@ -7,12 +7,7 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
 
-namespace tf2_ros {
-class Buffer;
-}
-namespace carolo_costmap {
-class Costmap2DROS;
-}
+#include "carolo_nav_core/plugin_types.h"
 
 namespace carolo_nav_core {
 

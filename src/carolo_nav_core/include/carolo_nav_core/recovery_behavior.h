@@ -3,12 +3,7 @@
 
 #include <string>
 
-namespace tf2_ros {
-class Buffer;
-}
-namespace carolo_costmap {
-class Costmap2DROS;
-}
+#include "carolo_nav_core/plugin_types.h"
 
 namespace carolo_nav_core {
 

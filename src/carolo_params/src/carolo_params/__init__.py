@@ -9,11 +9,14 @@ ROS-free: `get(name, default)` is any lookup (the nodes pass rospy's parameter s
 """
 from __future__ import annotations
 
+import dataclasses
 import math
+import typing
 from collections.abc import Callable, Iterable
-from typing import Any
+from typing import Any, TypeVar
 
 Getter = Callable[[str, Any], Any]
+Settings = TypeVar("Settings")
 
 
 class ParameterError(ValueError):
@@ -96,3 +99,30 @@ def reconfigure_values(get: Getter, cfg: Any) -> dict[str, Any]:
         else:
             values[name] = string(get, name, default)
     return values
+
+
+def limits(low: float = -math.inf, high: float = math.inf, *, strict_low: bool = False) -> dict[str, Any]:
+    """Field metadata of a number setting of `read_settings`: its allowed range."""
+    return {"limits": {"low": low, "high": high, "strict_low": strict_low}}
+
+
+def _read_field(get: Getter, name: str, kind: Any, default: Any, metadata: Any) -> Any:
+    if kind is str:
+        return string(get, name, default)
+    if kind is bool:
+        return boolean(get, name, default)
+    bounds = metadata.get("limits", {})
+    if kind is int:
+        return integer(get, name, default, bounds.get("low", -math.inf), bounds.get("high", math.inf))
+    if kind is float:
+        return number(get, name, default, **bounds)
+    raise TypeError(f"setting '{name}': no reader for type {kind!r}")
+
+
+def read_settings(get: Getter, cls: type[Settings]) -> Settings:
+    """The dataclass `cls` of start-up settings, each field the parameter of its name with the
+    field's default: a str, bool, int or float (a number's range from `limits` metadata). Read in
+    declaration order, so the error names the first bad field."""
+    kinds = typing.get_type_hints(cls)  # the annotations are strings under `from __future__ import annotations`
+    return cls(**{f.name: _read_field(get, f.name, kinds[f.name], f.default, f.metadata)
+                  for f in dataclasses.fields(cls)})

@@ -1,5 +1,6 @@
-"""ROS glue of the parameter policy: the private-parameter getter, the start-up exit and the
-dynamic_reconfigure guard that rejects a bad value and keeps the old configuration."""
+"""ROS glue of the parameter policy: the private-parameter getter, the start-up exit, a node's
+start-up (`run_node`) and the dynamic_reconfigure guard that rejects a bad value and keeps the old
+configuration."""
 from __future__ import annotations
 
 import sys
@@ -11,6 +12,7 @@ import rospy
 from carolo_params import Getter, ParameterError
 
 Config = TypeVar("Config")
+Startup = TypeVar("Startup")
 
 
 def private_getter() -> Getter:
@@ -24,6 +26,18 @@ def exit_on_error(error: ParameterError) -> NoReturn:
     """Stops the node at start-up: the error names the parameter (with the node's namespace)."""
     rospy.logfatal(f"{rospy.get_name()}: {error}; not starting")
     sys.exit(2)
+
+
+def run_node(name: str, read: Callable[[Getter], Startup], build: Callable[[Startup], object]) -> None:
+    """A Python node's main: init the node `name`, read its parameters from the private namespace
+    (stopping with `exit_on_error` on a bad one), build the node from them and spin."""
+    rospy.init_node(name)
+    try:
+        settings = read(private_getter())
+    except ParameterError as error:
+        exit_on_error(error)
+    build(settings)  # rospy's subscribers, timers and servers keep the node's callbacks alive
+    rospy.spin()
 
 
 def checked(validate: Callable[[Any], Any], apply: Callable[[Any], None]) -> Callable[[Any, int], Any]:

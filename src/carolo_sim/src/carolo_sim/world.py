@@ -66,21 +66,16 @@ def strip_footprint(urdf_xml: str) -> tuple[str, str, float]:
     return ET.tostring(root, encoding="unicode"), child, z
 
 
-@dataclass
-class Box:
-    """A static box in the world (obstacles, roadside objects, walls for tests)."""
+@dataclass(frozen=True)
+class Box(Block):
+    """A static box in the world (obstacles, roadside objects, walls for tests): a course's block
+    with the name a contact reports."""
 
-    x: float
-    y: float
-    yaw: float
-    length: float
-    width: float
-    height: float
     name: str = "box"
 
     @staticmethod
     def from_obstacle(o: Obstacle, name: str) -> Box:
-        return Box(o.x, o.y, o.yaw, o.length, o.width, o.height, name)
+        return Box.from_block(o.block(), name)
 
     @staticmethod
     def from_block(b: Block, name: str) -> Box:

@@ -158,6 +158,8 @@ class GraphSlam {
   std::vector<Eigen::Vector2d> rangeFilter(const std::vector<Eigen::Vector2d>& points) const;
   int createSubmap(const Pose2D& pose);
   void finishSubmap(int index);
+  // Appends a constraint of `kind` with that kind's weights from the options.
+  void addConstraint(Constraint::Kind kind, int from, int to, const Pose2D& relative);
   int addNode(double stamp, const Pose2D& pose, const Pose2D& odom, const std::vector<Eigen::Vector2d>& points);
   bool searchLoopClosures(int node, const std::vector<Eigen::Vector2d>& points, int* closed_submap,
                           Pose2D* closed_pose);

@@ -9,37 +9,33 @@
 
 namespace carolo_slam {
 
-/** A dense float grid; cell (ix, iy) has its centre at origin + resolution * (ix, iy). */
-struct FloatGrid {
+/** A dense grid of T; cell (ix, iy) has its centre at origin + resolution * (ix, iy). */
+template <typename T>
+struct DenseGrid {
   double resolution = 0.05;
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();
   int width = 0;
   int height = 0;
-  std::vector<float> values;
+  std::vector<T> values;
 
-  /** Value of the cell containing point (0 outside the grid). */
-  float nearest(double x, double y) const {
+  /** Value of the cell containing point (x, y); `outside` off the grid. */
+  T cellAt(double x, double y, T outside) const {
     const int ix = static_cast<int>(std::lround((x - origin.x()) / resolution));
     const int iy = static_cast<int>(std::lround((y - origin.y()) / resolution));
-    if (ix < 0 || iy < 0 || ix >= width || iy >= height) return 0.0f;
+    if (ix < 0 || iy < 0 || ix >= width || iy >= height) return outside;
     return values[static_cast<size_t>(iy) * width + ix];
   }
 };
 
-/** A dense mask with FloatGrid's geometry (1: the sensor saw the cell). */
-struct MaskGrid {
-  double resolution = 0.05;
-  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
-  int width = 0;
-  int height = 0;
-  std::vector<uint8_t> values;
+/** A dense float grid. */
+struct FloatGrid : DenseGrid<float> {
+  /** Value of the cell containing point (0 outside the grid). */
+  float nearest(double x, double y) const { return cellAt(x, y, 0.0f); }
+};
 
-  bool nearest(double x, double y) const {
-    const int ix = static_cast<int>(std::lround((x - origin.x()) / resolution));
-    const int iy = static_cast<int>(std::lround((y - origin.y()) / resolution));
-    if (ix < 0 || iy < 0 || ix >= width || iy >= height) return false;
-    return values[static_cast<size_t>(iy) * width + ix] != 0;
-  }
+/** A dense mask with FloatGrid's geometry (1: the sensor saw the cell). */
+struct MaskGrid : DenseGrid<uint8_t> {
+  bool nearest(double x, double y) const { return cellAt(x, y, 0) != 0; }
 };
 
 /**

@@ -7,13 +7,12 @@ from typing import Any
 import numpy as np
 import rospy
 import tf2_ros
-from carolo_params.ros import checked, exit_on_error, private_getter
+from carolo_params.ros import checked, run_node
 from dynamic_reconfigure.server import Server
 from sensor_msgs.msg import LaserScan, PointCloud, PointCloud2
 from std_msgs.msg import Header
 
 from carolo_msgs.msg import Road as RoadMsg
-from carolo_params import ParameterError
 from markfreespace import core, params
 from markfreespace.cfg import MarkFreeSpaceConfig
 from markfreespace.ros_io import disc_cloud, road_from_msg, transform_matrix, xyz_cloud
@@ -132,10 +131,5 @@ class MarkFreeSpaceNode:
 
 
 def main() -> None:
-    rospy.init_node("markfreespace")
-    try:
-        settings, cost_params = params.startup(private_getter(), MarkFreeSpaceConfig)
-    except ParameterError as error:
-        exit_on_error(error)
-    MarkFreeSpaceNode(settings, cost_params)
-    rospy.spin()
+    run_node("markfreespace", lambda get: params.startup(get, MarkFreeSpaceConfig),
+             lambda startup: MarkFreeSpaceNode(*startup))

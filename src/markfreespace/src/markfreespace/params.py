@@ -7,7 +7,7 @@ between parameters the .cfg cannot express (MinCost <= MaxCost).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import carolo_params
@@ -21,20 +21,13 @@ class NodeSettings:
 
     robot_frame: str = "base_footprint"
     fixed_frame: str = "odom"
-    max_road_age: float = 0.5  # s
-    transform_timeout: float = 0.1  # s
-    sample_step: float = 0.05  # m
+    max_road_age: float = field(default=0.5, metadata=carolo_params.limits(0.0, 10.0))  # s
+    transform_timeout: float = field(default=0.1, metadata=carolo_params.limits(0.0, 2.0))  # s
+    sample_step: float = field(default=0.05, metadata=carolo_params.limits(0.005, 1.0))  # m
 
 
 def read_settings(get: Getter) -> NodeSettings:
-    d = NodeSettings()
-    return NodeSettings(
-        robot_frame=carolo_params.string(get, "robot_frame", d.robot_frame),
-        fixed_frame=carolo_params.string(get, "fixed_frame", d.fixed_frame),
-        max_road_age=carolo_params.number(get, "max_road_age", d.max_road_age, 0.0, 10.0),
-        transform_timeout=carolo_params.number(get, "transform_timeout", d.transform_timeout, 0.0, 2.0),
-        sample_step=carolo_params.number(get, "sample_step", d.sample_step, 0.005, 1.0),
-    )
+    return carolo_params.read_settings(get, NodeSettings)
 
 
 def check_cost_order(params: core.Params) -> core.Params:

@@ -16,6 +16,8 @@ MAX_RADIUS = 1e6  # m; a larger fitted radius is numerically a line
 
 @dataclass(frozen=True)
 class Pose2D:
+    """A planar pose: of the robot, of a frame or of a goal on a path (position and heading)."""
+
     x: float
     y: float
     yaw: float
@@ -117,13 +119,6 @@ def transform_line(ln: Line, pose: Pose2D) -> Line:
 
 
 @dataclass(frozen=True)
-class GoalPoint:
-    x: float
-    y: float
-    yaw: float
-
-
-@dataclass(frozen=True)
 class CirclePath:
     """Travel along a circle, counter-clockwise if `ccw` (the centre on the left)."""
 
@@ -148,13 +143,13 @@ class CirclePath:
     def transformed(self, pose: Pose2D) -> CirclePath:
         return CirclePath(transform_circle(self.circle, pose), self.ccw)
 
-    def goal(self, x: float, y: float, dist: float, max_angle: float) -> GoalPoint:
+    def goal(self, x: float, y: float, dist: float, max_angle: float) -> Pose2D:
         """Walk from the projection of (x, y) by min(max_angle, dist / r) around the circle."""
         c = self.circle
         sign = 1.0 if self.ccw else -1.0
         phi = math.atan2(y - c.cy, x - c.cx) + sign * min(max_angle, dist / c.r)
-        return GoalPoint(c.cx + c.r * math.cos(phi), c.cy + c.r * math.sin(phi),
-                         wrap_angle(phi + sign * math.pi / 2))
+        return Pose2D(c.cx + c.r * math.cos(phi), c.cy + c.r * math.sin(phi),
+                      wrap_angle(phi + sign * math.pi / 2))
 
     def advance(self, x: float, y: float, px: float, py: float) -> float:
         """Arc length along the travel from the projection of (x, y) to that of (px, py), in (−πr, πr]."""
@@ -189,7 +184,7 @@ class LinePath:
     def transformed(self, pose: Pose2D) -> LinePath:
         return LinePath(transform_line(self.line, pose))
 
-    def goal(self, x: float, y: float, dist: float, max_angle: float = math.inf) -> GoalPoint:
+    def goal(self, x: float, y: float, dist: float, max_angle: float = math.inf) -> Pose2D:
         """The point ahead on the line at distance `dist` from (x, y) (its projection plus `dist`
         when the line is farther away than that)."""
         ln = self.line
@@ -197,7 +192,7 @@ class LinePath:
         t0 = rx * ln.dx + ry * ln.dy
         lateral = rx * ln.dy - ry * ln.dx
         t = t0 + (math.sqrt(dist * dist - lateral * lateral) if abs(lateral) < dist else dist)
-        return GoalPoint(ln.px + t * ln.dx, ln.py + t * ln.dy, math.atan2(ln.dy, ln.dx))
+        return Pose2D(ln.px + t * ln.dx, ln.py + t * ln.dy, math.atan2(ln.dy, ln.dx))
 
     def advance(self, x: float, y: float, px: float, py: float) -> float:
         """Distance along the travel from the projection of (x, y) to that of (px, py)."""
@@ -214,9 +209,9 @@ class LinePath:
 Path = CirclePath | LinePath
 
 
-def mean_goal(goals: list[GoalPoint]) -> GoalPoint:
+def mean_goal(goals: list[Pose2D]) -> Pose2D:
     """Mean position, circular mean of the headings."""
     xs = [g.x for g in goals]
     ys = [g.y for g in goals]
     yaw = math.atan2(sum(math.sin(g.yaw) for g in goals), sum(math.cos(g.yaw) for g in goals))
-    return GoalPoint(float(np.mean(xs)), float(np.mean(ys)), yaw)
+    return Pose2D(float(np.mean(xs)), float(np.mean(ys)), yaw)

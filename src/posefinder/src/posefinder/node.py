@@ -9,7 +9,7 @@ import numpy as np
 import rospy
 import tf2_ros
 from carolo_course.geometry import quat_to_yaw, yaw_to_quat
-from carolo_params.ros import checked, exit_on_error, private_getter
+from carolo_params.ros import checked, run_node
 from dynamic_reconfigure.server import Server
 from geometry_msgs.msg import PoseStamped, Quaternion
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
@@ -19,7 +19,6 @@ from std_msgs.msg import String
 
 from carolo_msgs.msg import Road as RoadMsg
 from carolo_msgs.msg import RoadLine
-from carolo_params import ParameterError
 from posefinder import params
 from posefinder.cfg import PoseFinderConfig
 from posefinder.core import LINE_NAMES, Goal, LineInput, Params, PoseFinder, RoadInput
@@ -188,10 +187,5 @@ class PoseFinderNode:
 
 
 def main() -> None:
-    rospy.init_node("posefinder")
-    try:
-        settings, finder_params = params.startup(private_getter(), PoseFinderConfig)
-    except ParameterError as error:
-        exit_on_error(error)
-    PoseFinderNode(settings, finder_params)
-    rospy.spin()
+    run_node("posefinder", lambda get: params.startup(get, PoseFinderConfig),
+             lambda startup: PoseFinderNode(*startup))

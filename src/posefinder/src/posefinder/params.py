@@ -7,7 +7,7 @@ between parameters the .cfg cannot express (min_goal_dist <= GoalDist).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import carolo_params
@@ -22,19 +22,13 @@ class NodeSettings:
     goal_frame: str = "odom"
     base_frame: str = "base_footprint"
     map_frame: str = "map"
-    tf_timeout: float = 0.1  # s to wait for odom -> base_footprint at a road's stamp
+    # s to wait for odom -> base_footprint at a road's stamp
+    tf_timeout: float = field(default=0.1, metadata=carolo_params.limits(0.0, 10.0))
     action: str = "move_base"
 
 
 def read_settings(get: Getter) -> NodeSettings:
-    d = NodeSettings()
-    return NodeSettings(
-        goal_frame=carolo_params.string(get, "goal_frame", d.goal_frame),
-        base_frame=carolo_params.string(get, "base_frame", d.base_frame),
-        map_frame=carolo_params.string(get, "map_frame", d.map_frame),
-        tf_timeout=carolo_params.number(get, "tf_timeout", d.tf_timeout, 0.0, 10.0),
-        action=carolo_params.string(get, "action", d.action),
-    )
+    return carolo_params.read_settings(get, NodeSettings)
 
 
 def check_goal_distances(params: Params) -> Params:

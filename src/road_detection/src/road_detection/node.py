@@ -9,14 +9,13 @@ from collections import deque
 import numpy as np
 import rospy
 import tf2_ros
-from carolo_params.ros import exit_on_error, private_getter
+from carolo_params.ros import run_node
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2
 from std_msgs.msg import Header
 from tf2_msgs.msg import TFMessage
 
 from carolo_msgs.msg import Road as RoadMsg
-from carolo_params import ParameterError
 from road_detection.edges import ImageFormatError
 from road_detection.odometry import ConstantVelocity, OdometryBuffer, yaw_of
 from road_detection.params import Settings, read_settings
@@ -161,10 +160,4 @@ class RoadDetectionNode:
 
 
 def main() -> None:
-    rospy.init_node("road_detection")
-    try:
-        settings = read_settings(private_getter())
-    except ParameterError as error:
-        exit_on_error(error)
-    RoadDetectionNode(settings)
-    rospy.spin()
+    run_node("road_detection", read_settings, RoadDetectionNode)

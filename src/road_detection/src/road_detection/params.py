@@ -6,7 +6,7 @@ stops. Unset parameters take the defaults below (the README's table).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import carolo_params
 from carolo_params import Getter, ParameterError
@@ -101,10 +101,10 @@ def read_settings(get: Getter) -> Settings:
 class RecordSettings:
     """road_record_evaluation's parameters."""
 
-    period: float = 10.0  # s between found/attempts rows
+    # s between found/attempts rows
+    period: float = field(default=10.0, metadata=carolo_params.limits(0.0, 3600.0, strict_low=True))
     csv: str = ""  # empty: log only
 
 
 def read_record_settings(get: Getter) -> RecordSettings:
-    return RecordSettings(period=carolo_params.number(get, "period", 10.0, 0.0, 3600.0, strict_low=True),
-                          csv=carolo_params.string(get, "csv", ""))
+    return carolo_params.read_settings(get, RecordSettings)
