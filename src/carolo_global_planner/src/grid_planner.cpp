@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -81,6 +82,44 @@ double GridPlanner::edgeWeight(const CostGridView& grid, int a, int b) const {
   return 0.5 * (sa + sb) * length;
 }
 
+void GridPlanner::RadixHeap::clear() {
+  for (auto& b : buckets_) b.clear();
+  last_ = 0;
+  size_ = 0;
+}
+
+void GridPlanner::RadixHeap::push(const OpenEntry& e) {
+  OpenEntry entry = e;
+  // A consistent heuristic keeps keys monotone up to rounding; a key an ulp below the last counts as it.
+  entry.key = std::max(entry.key, last_);
+  buckets_[bucket(entry.key, last_)].push_back(entry);
+  ++size_;
+}
+
+GridPlanner::OpenEntry GridPlanner::RadixHeap::pop() {
+  if (buckets_[0].empty()) {
+    int i = 1;
+    while (buckets_[i].empty()) ++i;
+    uint64_t smallest = buckets_[i].front().key;
+    for (const OpenEntry& e : buckets_[i]) smallest = std::min(smallest, e.key);
+    last_ = smallest;
+    for (const OpenEntry& e : buckets_[i]) buckets_[bucket(e.key, last_)].push_back(e);
+    buckets_[i].clear();
+  }
+  const OpenEntry e = buckets_[0].back();
+  buckets_[0].pop_back();
+  --size_;
+  return e;
+}
+
+namespace {
+uint64_t keyOf(double f) {
+  uint64_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  return bits;
+}
+}  // namespace
+
 void GridPlanner::beginSearch(int n) {
   if (static_cast<int>(marks_.size()) != n || closed_mark_ >= std::numeric_limits<uint32_t>::max() - 2) {
     marks_.assign(n, 0);
@@ -108,8 +147,6 @@ bool GridPlanner::search(const CostGridView& grid, int start_cell, int goal_cell
     const double d = quadratic ? (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy)) : static_cast<double>(dx + dy);
     return d * neutral;
   };
-  // Min-heap on f, ties to the smaller heuristic.
-  const auto later = [](const OpenEntry& a, const OpenEntry& b) { return a.f > b.f || (a.f == b.f && a.h > b.h); };
   static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   static const double kLength[8] = {1.0, 1.0, 1.0, 1.0, kSqrt2, kSqrt2, kSqrt2, kSqrt2};
@@ -124,18 +161,16 @@ bool GridPlanner::search(const CostGridView& grid, int start_cell, int goal_cell
   parent_[start_cell] = -1;
   marks_[start_cell] = open_mark;
   const double h0 = heuristic(sx, sy);
-  open_.push_back({h0, h0, start_cell});
+  open_.push({keyOf(h0), start_cell, sx, sy});
   expanded = 0;
   while (!open_.empty()) {
-    std::pop_heap(open_.begin(), open_.end(), later);
-    const OpenEntry top = open_.back();
-    open_.pop_back();
+    const OpenEntry top = open_.pop();
     const int cell = top.cell;
     if (marks_[cell] == closed_mark) continue;  // a stale entry of a cell already expanded
     marks_[cell] = closed_mark;
     ++expanded;
     if (cell == goal_cell) return true;
-    const int cx = cell % width, cy = cell / width;
+    const int cx = top.x, cy = top.y;
     // The start cell counts as free whatever the costmap says: the robot is there. The start is
     // expanded first, so every neighbour taken below is another cell.
     const double step_here = cell == start_cell ? neutral : step_cost_[costs[cell]];
@@ -159,8 +194,7 @@ bool GridPlanner::search(const CostGridView& grid, int start_cell, int goal_cell
         parent_[next] = cell;
         marks_[next] = open_mark;
         const double h = heuristic(nx, ny);
-        open_.push_back({g + h, h, next});
-        std::push_heap(open_.begin(), open_.end(), later);
+        open_.push({keyOf(g + h), next, nx, ny});
       }
     }
   }

@@ -94,9 +94,26 @@ class GridPlanner {
   bool closed(int cell) const { return marks_[cell] == closed_mark_; }
 
   struct OpenEntry {
-    double f;  // g + heuristic
-    double h;  // heuristic: among equal f the deeper node (smaller h) first, fewer expansions on ties
+    uint64_t key;  // the bits of f = g + heuristic (>= 0, so they order like f)
     int cell;
+    int x, y;  // the cell's coordinates (no division when it is expanded)
+  };
+  // Radix heap (Ahuja et al.): a monotone priority queue, as A* with a consistent heuristic (and
+  // Dijkstra) never takes a key below the last one taken. Bucket b holds keys whose highest bit
+  // differing from the last key taken is b - 1; bucket 0 the keys equal to it (taken last in, first out:
+  // the deeper node first on ties).
+  class RadixHeap {
+   public:
+    void clear();
+    bool empty() const { return size_ == 0; }
+    void push(const OpenEntry& e);
+    OpenEntry pop();
+
+   private:
+    static int bucket(uint64_t key, uint64_t last) { return key == last ? 0 : 64 - __builtin_clzll(key ^ last); }
+    std::vector<OpenEntry> buckets_[65];
+    uint64_t last_ = 0;
+    size_t size_ = 0;
   };
 
   PlannerParams params_;
@@ -105,7 +122,7 @@ class GridPlanner {
   std::vector<int> parent_;  // likewise
   std::vector<uint32_t> marks_;
   uint32_t open_mark_ = 0, closed_mark_ = 1;
-  std::vector<OpenEntry> open_;  // binary heap (lazy deletion: stale entries are skipped when popped)
+  RadixHeap open_;  // lazy deletion: stale entries are skipped when taken
   int start_cell_ = -1;
 };
 

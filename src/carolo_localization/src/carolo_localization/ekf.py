@@ -136,22 +136,28 @@ class PlanarEkf:
                 s[AY] = control_accel[VY]
             if control_mask[VYAW]:
                 s[VYAW] += control_accel[VYAW] * dt
-        cy, sy = math.cos(s[YAW]), math.sin(s[YAW])
+        # Plain floats for the scalar work; one array for the Jacobian (element-wise numpy writes are slow).
+        x, y, yaw, vx, vy, vyaw, ax, ay = s.tolist()
+        cy, sy = math.cos(yaw), math.sin(yaw)
         half_dt2 = 0.5 * dt * dt
-        vx, vy, ax, ay = s[VX], s[VY], s[AX], s[AY]
         f = self._jacobian
-        f[X, VX], f[X, VY], f[X, AX], f[X, AY] = cy * dt, -sy * dt, cy * half_dt2, -sy * half_dt2
-        f[Y, VX], f[Y, VY], f[Y, AX], f[Y, AY] = sy * dt, cy * dt, sy * half_dt2, cy * half_dt2
+        f[X] = (1.0, 0.0, (-sy * vx - cy * vy) * dt + (-sy * ax - cy * ay) * half_dt2, cy * dt, -sy * dt, 0.0,
+                cy * half_dt2, -sy * half_dt2)  # fmt: skip
+        f[Y] = (0.0, 1.0, (cy * vx - sy * vy) * dt + (cy * ax - sy * ay) * half_dt2, sy * dt, cy * dt, 0.0,
+                sy * half_dt2, cy * half_dt2)  # fmt: skip
         f[YAW, VYAW] = dt
         f[VX, AX] = dt
         f[VY, AY] = dt
-        f[X, YAW] = (-sy * vx - cy * vy) * dt + (-sy * ax - cy * ay) * half_dt2
-        f[Y, YAW] = (cy * vx - sy * vy) * dt + (cy * ax - sy * ay) * half_dt2
-        s[X] += (cy * vx - sy * vy) * dt + (cy * ax - sy * ay) * half_dt2
-        s[Y] += (sy * vx + cy * vy) * dt + (sy * ax + cy * ay) * half_dt2
-        s[YAW] = wrap_angle(s[YAW] + s[VYAW] * dt)
-        s[VX] += ax * dt
-        s[VY] += ay * dt
+        s[:] = (
+            x + (cy * vx - sy * vy) * dt + (cy * ax - sy * ay) * half_dt2,
+            y + (sy * vx + cy * vy) * dt + (sy * ax + cy * ay) * half_dt2,
+            wrap_angle(yaw + vyaw * dt),
+            vx + ax * dt,
+            vy + ay * dt,
+            vyaw,
+            ax,
+            ay,
+        )
         p = f @ self.covariance @ f.T
         p += self.process_noise * dt
         self.covariance = p
