@@ -179,7 +179,8 @@ def test_an_undeclared_import_is_found(tmp_path: Path) -> None:
 
 ROBOT_SIDE = ("carolo_localization", "carolo_filters", "road_detection", "markfreespace", "posefinder",
               "carolo_costmap", "dynamic_cost_layer", "carolo_nav_core", "carolo_global_planner",
-              "carolo_teb_planner", "carolo_navigation", "carolo_slam", "carolo_params", "carolo_msgs", "carolo_description")
+              "carolo_teb_planner", "carolo_navigation", "carolo_slam", "carolo_params", "carolo_msgs",
+              "carolo_description")
 DESK_SIDE = {"carolo_sim", "carolo_eval", "carolo_testing", "carolo_bringup"}
 
 

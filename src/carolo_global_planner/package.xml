@@ -18,6 +18,7 @@
   <depend>pluginlib</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>carolo_testing</test_depend>
   <!-- test/test_grid_planner_scipy.py -->
   <test_depend>python3-numpy</test_depend>
   <test_depend>python3-scipy</test_depend>

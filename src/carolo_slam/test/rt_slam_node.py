@@ -14,12 +14,11 @@ import tf2_ros
 from geometry_msgs.msg import PoseWithCovarianceStamped, TransformStamped
 from map_msgs.srv import SaveMap
 from nav_msgs.msg import OccupancyGrid
+from road_scene import road_points
 from sensor_msgs import point_cloud2
 from sensor_msgs.msg import PointCloud2, PointField
 from std_msgs.msg import Header, String
 from tf2_msgs.msg import TFMessage
-
-from road_scene import road_points
 
 TIMEOUT = 30.0
 SPEED = 0.5  # m/s along x

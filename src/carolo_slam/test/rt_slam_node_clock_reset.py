@@ -10,13 +10,12 @@ import rospy
 import rostest
 import tf2_ros
 from geometry_msgs.msg import PoseWithCovarianceStamped, TransformStamped
+from road_scene import road_points
 from rosgraph_msgs.msg import Clock
 from sensor_msgs import point_cloud2
 from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Header
 from tf2_msgs.msg import TFMessage
-
-from road_scene import road_points
 
 TIMEOUT = 30.0
 START = 100.0  # s of simulated time at the start and after the reset
