@@ -5,6 +5,7 @@ from __future__ import annotations
 import threading
 import time
 import unittest
+from collections.abc import Callable
 
 import rospy
 import rostest
@@ -17,7 +18,7 @@ from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Header
 from tf2_msgs.msg import TFMessage
 
-TIMEOUT = 30.0
+TIMEOUT = 30.0  # s of wall time for each phase
 START = 100.0  # s of simulated time at the start and after the reset
 SPEED = 0.5
 
@@ -42,13 +43,19 @@ class TestClockReset(unittest.TestCase):
         rospy.Subscriber("slam/pose", PoseWithCovarianceStamped, on_pose, queue_size=10)
         rospy.Subscriber("tf", TFMessage, on_tf, queue_size=50)
 
-        def drive(seconds: float) -> None:
-            """Publishes the clock at 100 Hz (wall time) and a cloud with its odometry every 0.1 s."""
-            for step in range(int(seconds * 100)):
+        def drive(done: Callable[[], bool]) -> float:
+            """Publishes the clock from START at 100 Hz (wall time) and a cloud with its odometry every
+            0.1 s until done() holds (TIMEOUT s of wall time at most); returns the last time sent."""
+            deadline = time.monotonic() + TIMEOUT
+            step, sim = 0, START
+            while time.monotonic() < deadline:
                 sim = START + 0.01 * step
                 stamp = rospy.Time.from_sec(sim)
                 clock_pub.publish(Clock(clock=stamp))
                 if step % 10 == 0:
+                    with lock:
+                        if done():
+                            return sim
                     t = TransformStamped()
                     t.header.stamp = stamp
                     t.header.frame_id = "odom"
@@ -59,18 +66,21 @@ class TestClockReset(unittest.TestCase):
                     cloud = point_cloud2.create_cloud_xyz32(Header(stamp=stamp, frame_id="base_footprint"),
                                                             road_points(SPEED * (sim - START)))
                     cloud_pub.publish(cloud)
+                step += 1
                 time.sleep(0.01)
+            return sim
 
-        drive(4.0)
+        before_end = drive(lambda: len(poses) > 10 and max(poses) > START + 1.0)
         with lock:
             self.assertGreater(len(poses), 10, "no slam/pose before the reset")
             poses.clear()
             map_to_odom.clear()
-        drive(4.0)  # the clock starts again at START: 4 s back
+        # the clock starts again at START: it jumps back by before_end - START
+        after_end = drive(lambda: len(poses) > 10 and any(s <= before_end for s in map_to_odom))
         with lock:
             self.assertGreater(len(poses), 10, "no slam/pose after the clock reset")
-            self.assertLess(max(poses), START + 4.5)
-            self.assertTrue(any(s < START + 4.0 for s in map_to_odom), "no map -> odom after the reset")
+            self.assertLessEqual(max(poses), after_end + 1e-6, "a pose stamped after the new clock")
+            self.assertTrue(any(s <= before_end for s in map_to_odom), "no map -> odom after the reset")
 
 
 if __name__ == "__main__":
