@@ -78,10 +78,10 @@ class ClosedLoopTest(unittest.TestCase):
 
     def test_closed_loop(self) -> None:
         rospy.init_node("rt_closed_loop")
-        name = rospy.get_param("~scenario", "default")
-        laps = int(rospy.get_param("~laps", 1))
-        rtf = float(rospy.get_param("~rtf", 1.5))
-        mode = rospy.get_param("~mode", "nominal")
+        name = rospy.get_param("~scenario")
+        laps = int(rospy.get_param("~laps"))
+        rtf = float(rospy.get_param("~rtf"))
+        mode = rospy.get_param("~mode")
         sc = load_scenario(name)
         if mode == "nominal":
             m, _ = self.run_scenario(name, laps, rtf)

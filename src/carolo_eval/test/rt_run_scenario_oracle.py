@@ -21,7 +21,7 @@ ORACLE_SPEED = 0.7
 class RunScenarioOracleTest(unittest.TestCase):
     def test_oracle_lap_metrics(self) -> None:
         rospy.init_node("rt_run_scenario_oracle")
-        name = rospy.get_param("~scenario", "obstacles_right")
+        name = rospy.get_param("~scenario")
         sc = load_scenario(name)
         tr = sc.track
         out = Path(tempfile.mkdtemp(prefix="run_scenario_"))

@@ -18,7 +18,7 @@ ROBOT_WIDTH = 0.449
 class OracleLapTest(unittest.TestCase):
     def test_lap_without_lane_departure(self) -> None:
         rospy.init_node("rt_oracle_lap")
-        sc = load_scenario(rospy.get_param("~scenario", "default"))
+        sc = load_scenario(rospy.get_param("~scenario"))
         tr = sc.track
         limit = (tr.lane_width - ROBOT_WIDTH) / 2
         progress = LapProgress(tr)

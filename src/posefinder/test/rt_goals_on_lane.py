@@ -25,7 +25,7 @@ MEDIAN_ERROR = 0.05     # m
 class GoalsOnLaneTest(unittest.TestCase):
     def test_goals_on_the_right_lane(self) -> None:
         rospy.init_node("rt_goals_on_lane")
-        sc = load_scenario(rospy.get_param("~scenario", "default"))
+        sc = load_scenario(rospy.get_param("~scenario"))
         tr = sc.track
         lock = threading.Lock()
         goals: list[tuple[float, float, float, str]] = []   # stamp, x, y in the robot frame, method
