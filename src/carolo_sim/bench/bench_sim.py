@@ -96,7 +96,7 @@ class PySink:
 def run(subscriber: str) -> dict:
     stats: dict = {}
     camera: list[dict] = []
-    with LaunchSession("carolo_bringup", "sim.launch", {"real_time_factor": "0", "oracle": "true", "odom_tf": "sim"},
+    with LaunchSession("carolo_sim", "sim.launch", {"real_time_factor": "0", "oracle": "true", "odom_tf": "sim"},
                        Path(f"logs/bench_sim_{subscriber}.log")) as sess:
         sess.wait_for_master()
         rospy.init_node(f"bench_sim_{subscriber}", anonymous=True, disable_signals=True)
