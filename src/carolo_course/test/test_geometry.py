@@ -121,3 +121,14 @@ def test_homogeneous_transforms(x: float, y: float, yaw: float) -> None:
     P = planar_pose(x, y, yaw)
     np.testing.assert_allclose(P[:2, :2], rot_z(yaw)[:2, :2], atol=1e-12)
     np.testing.assert_allclose(P @ [1.0, 0.0, 1.0], [x + math.cos(yaw), y + math.sin(yaw), 1.0], atol=1e-12)
+
+
+@given(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0), st.floats(-1.0, 1.0), st.floats(-1.0, 1.0))
+def test_closed_form_yaw_equals_scipys_for_any_quaternion(x: float, y: float, z: float, w: float) -> None:
+    from scipy.spatial.transform import Rotation
+
+    norm = math.sqrt(x * x + y * y + z * z + w * w)
+    if norm < 1e-3:
+        return   # no rotation defined
+    reference = Rotation.from_quat([x, y, z, w]).as_euler("ZYX")[0]
+    assert math.isclose(math.cos(quat_to_yaw((x, y, z, w)) - reference), 1.0, abs_tol=1e-9)

@@ -38,8 +38,12 @@ def yaw_to_quat(yaw: float) -> Quaternion:
 
 
 def quat_to_yaw(q: Sequence[float] | np.ndarray) -> float:
-    """The yaw of the quaternion (x, y, z, w): the first of its z-y'-x'' (tf's) Euler angles."""
-    return float(Rotation.from_quat(q).as_euler("ZYX")[0])
+    """The yaw of the quaternion (x, y, z, w): the first of its z-y'-x'' (tf's) Euler angles.
+
+    The closed form rather than scipy's Rotation: it runs per odometry sample in road detection and
+    the PoseFinder, where Rotation costs about 24 µs against 0.5 µs."""
+    x, y, z, w = (float(v) for v in q)
+    return math.atan2(2.0 * (w * z + x * y), w * w + x * x - y * y - z * z)  # any norm, as Rotation
 
 
 def matrix_to_yaw(R: np.ndarray) -> float:
