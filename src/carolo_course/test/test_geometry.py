@@ -18,7 +18,7 @@ from carolo_course.geometry import (
     wrap_angle,
     yaw_to_quat,
 )
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 ANGLE = st.floats(-4 * math.pi, 4 * math.pi, allow_nan=False)
@@ -124,11 +124,21 @@ def test_homogeneous_transforms(x: float, y: float, yaw: float) -> None:
 
 
 @given(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0), st.floats(-1.0, 1.0), st.floats(-1.0, 1.0))
-def test_closed_form_yaw_equals_scipys_for_any_quaternion(x: float, y: float, z: float, w: float) -> None:
+def test_closed_form_yaw_is_the_heading_of_the_rotated_x_axis(x: float, y: float, z: float, w: float) -> None:
+    """Against scipy's rotation of the x axis, for any norm; where that axis stands vertical (pitch ±90°,
+    gimbal lock) no heading is defined and any Euler convention picks a yaw arbitrarily."""
     from scipy.spatial.transform import Rotation
 
-    norm = math.sqrt(x * x + y * y + z * z + w * w)
-    if norm < 1e-3:
-        return   # no rotation defined
-    reference = Rotation.from_quat([x, y, z, w]).as_euler("ZYX")[0]
+    assume(math.sqrt(x * x + y * y + z * z + w * w) > 1e-3)  # no rotation defined
+    axis = Rotation.from_quat([x, y, z, w]).apply([1.0, 0.0, 0.0])
+    assume(math.hypot(axis[0], axis[1]) > 1e-6)
+    reference = math.atan2(axis[1], axis[0])
     assert math.isclose(math.cos(quat_to_yaw((x, y, z, w)) - reference), 1.0, abs_tol=1e-9)
+
+
+@given(ANGLE, st.floats(-1.5, 1.5), ANGLE)
+def test_closed_form_yaw_equals_scipys_euler_yaw_away_from_gimbal_lock(roll: float, pitch: float, yaw: float) -> None:
+    from scipy.spatial.transform import Rotation
+
+    q = Rotation.from_euler("ZYX", [yaw, pitch, roll]).as_quat()
+    assert math.isclose(math.cos(quat_to_yaw(q) - yaw), 1.0, abs_tol=1e-9)

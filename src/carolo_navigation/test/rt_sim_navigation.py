@@ -39,10 +39,11 @@ MARKING_RANGE = 4.0  # m of border markings ahead and behind, like a road detect
 # 2 m needs the lane cost and is not judged here.
 AVOID_BEFORE = 2.0
 AVOID_AFTER = 3.5
-# The lane is judged on straights only: without the lane cost, goals on the lane centre ahead in a curve
-# pull the plan and the TEB to the inside (up to 0.33 m at the entry of default's r = 5 m curve, over the
-# 0.23 m limit in 7 runs of 12). Curves are judged with the lane cost, by the closed-loop tests
-# (carolo_eval closed_loop_*.test).
+# The lane is judged on straights only, and only where the goal `goal_ahead` ahead lies on the straight
+# too: without the lane cost, goals on the lane centre ahead in a curve pull the plan and the TEB to the
+# inside, already on the straight before it (up to 0.33 m at the entry of default's r = 5 m curve, over
+# the 0.23 m limit in 7 runs of 12; 0.21-0.23 m at s = 9.9, 0.1 m before it, once over the limit in CI).
+# Curves are judged with the lane cost, by the closed-loop tests (carolo_eval closed_loop_*.test).
 
 
 class SimWorld:
@@ -146,7 +147,8 @@ class LaneAndObstacleTest(unittest.TestCase):
             # Signed progress along the closed course (the start may sit just before the wrap point).
             length = track.length
             progress = (s - s0 + length / 2) % length - length / 2
-            if not world.near_obstacle(s) and world.on_straight(s) and abs(off - right) > worst_lane:
+            judged = world.on_straight(s) and world.on_straight(s + ahead) and not world.near_obstacle(s)
+            if judged and abs(off - right) > worst_lane:
                 worst_lane, worst_at = abs(off - right), s
             trace.append((s, off - right))
             if progress >= target_s:
