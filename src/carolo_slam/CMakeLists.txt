@@ -8,15 +8,15 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-set(CATKIN_DEPS carolo_params roscpp sensor_msgs geometry_msgs nav_msgs map_msgs diagnostic_msgs tf2 tf2_ros
-    tf2_eigen)
+set(CATKIN_DEPS carolo_params roscpp rosbag sensor_msgs geometry_msgs nav_msgs map_msgs diagnostic_msgs tf2 tf2_ros
+    tf2_eigen tf2_msgs)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(Ceres REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES carolo_slam_core
+  LIBRARIES carolo_slam_core carolo_slam_ros
   CATKIN_DEPENDS ${CATKIN_DEPS}
   DEPENDS EIGEN3 CERES
 )
@@ -36,8 +36,15 @@ add_library(carolo_slam_core
 target_link_libraries(carolo_slam_core Ceres::ceres ${catkin_LIBRARIES})
 add_dependencies(carolo_slam_core ${catkin_EXPORTED_TARGETS})
 
+# ROS glue shared by the node and the offline runner: the options from private parameters
+add_library(carolo_slam_ros src/ros_options.cpp)
+target_link_libraries(carolo_slam_ros carolo_slam_core ${catkin_LIBRARIES})
+
 add_executable(slam_node src/slam_node.cpp)
-target_link_libraries(slam_node carolo_slam_core ${catkin_LIBRARIES})
+target_link_libraries(slam_node carolo_slam_ros carolo_slam_core ${catkin_LIBRARIES})
+
+add_executable(slam_offline src/slam_offline.cpp)
+target_link_libraries(slam_offline carolo_slam_ros carolo_slam_core ${catkin_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_scan_matcher test/test_scan_matcher.cpp)
@@ -51,9 +58,10 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/slam_node.test)
   add_rostest(test/slam_node_clock_reset.test)
+  add_rostest(test/slam_offline.test)
 endif()
 
-install(TARGETS carolo_slam_core slam_node
+install(TARGETS carolo_slam_core carolo_slam_ros slam_node slam_offline
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -15,6 +15,7 @@
 
   <depend>carolo_params</depend>
   <depend>roscpp</depend>
+  <depend>rosbag</depend>
   <depend>sensor_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
@@ -23,6 +24,7 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_eigen</depend>
+  <depend>tf2_msgs</depend>
   <depend>eigen</depend>
   <depend>libceres-dev</depend>
 
@@ -31,6 +33,7 @@
   <!-- test/rt_slam_node.py -->
   <test_depend>rospy</test_depend>
   <test_depend>std_msgs</test_depend>
-  <test_depend>tf2_msgs</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
+  <!-- test/rt_slam_offline.py (rosbag, sensor_msgs, tf2_msgs are run/build dependencies already) -->
+  <test_depend>python3-numpy</test_depend>
 </package>

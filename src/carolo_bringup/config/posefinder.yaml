@@ -2,7 +2,7 @@
 CRadThresh: 6.0            # m (0.5-20): a fitted radius above this uses the line approximation
 GoalDist: 4.0              # m (0.5-20): keep below half the costmap width (9 m)
 GoalAngle: 0.33            # units of pi (0.1-2): the circle goal's arc is capped at this angle
-reductionradius: 2.0       # m (0.25-2.5): map cells closer than this merge
+reductionradius: 0.1       # m (0.05-2.5): map cells closer than this merge (markings and roadside objects stay apart)
 MapCostThresh: 50          # (0-100): map cells above this are road markings
 rate: 2.0                  # Hz: a new goal this often, so the robot never reaches it
 prediction_timeout: 3.0    # s: the last fit is used this long without a new one, then the goal is cancelled

@@ -20,15 +20,15 @@ def right_lane_length(sc: Scenario) -> float:
 
 
 def drive(ev: ScenarioEvaluator, sc: Scenario, lane_offset: Callable[[float], float], laps: float = 1.0,
-          t0: float = 0.0, s0: float = 0.0) -> float:
+          t0: float = 0.0, s0: float = 0.0, wrap: bool = True) -> float:
     """Feed poses moving at SPEED along the centre line with the given offset from the right-lane
-    centre (+ left); returns the last time."""
+    centre (+ left) at the arc length (unwrapped if not `wrap`); returns the last time."""
     tr = sc.track
     n = int(laps * tr.length / SPEED * RATE) + 4
     t = t0
     for k in range(n):
         s = s0 + k * SPEED / RATE
-        x, y, _ = tr.pose_at(s, tr.lane_offset("right") + lane_offset(s % tr.length))
+        x, y, _ = tr.pose_at(s, tr.lane_offset("right") + lane_offset(s % tr.length if wrap else s))
         t = t0 + k / RATE
         ev.add_pose(t, float(x[0]), float(y[0]))
     return t
@@ -280,3 +280,85 @@ def test_stop_drops_events_stamped_after_the_last_truth_sample(default: Scenario
     r = ev.result()
     assert r["rtf_reports"] == 1
     assert r["real_time_factor"] == pytest.approx(4.0)
+
+
+def test_per_lap_figures_from_a_different_offset_each_lap(default: Scenario) -> None:
+    """Lap k drives at offset 0.02·k and lap 2 has one departure: the per-lap figures must separate them."""
+    limit = (0.9 - 0.449) / 2
+    ev = ScenarioEvaluator(default, laps_target=3)
+    length = default.track.length
+
+    def profile(u: float) -> float:
+        lap, s = int(u // length), u % length
+        return 0.02 * (lap + 1) + (bump(20.0, limit + 0.05)(s) if lap == 1 else 0.0)
+
+    drive(ev, default, profile, laps=3.0, wrap=False)
+    r = ev.result()
+    laps = r["laps"]
+    assert [lap["lap"] for lap in laps] == [1, 2, 3] and all(lap["complete"] for lap in laps)
+    assert [lap["lane_departures"] for lap in laps] == [0, 1, 0]
+    assert laps[0]["rms_lane_offset_m"] == pytest.approx(0.02, abs=2e-3)
+    assert laps[2]["rms_lane_offset_m"] == pytest.approx(0.06, abs=2e-3)
+    # the bump's peak falls between samples 0.05 m apart: up to 0.025 / 0.5 of its height lower
+    assert laps[1]["max_lane_offset_m"] == pytest.approx(limit + 0.05 + 0.04, abs=0.015)
+    assert sum(lap["lane_departures"] for lap in laps) == r["lane_departures"]
+    for lap, lap_time in zip(laps, r["lap_times_s"], strict=True):
+        assert lap["time_s"] == pytest.approx(lap_time, abs=1e-3)
+        assert lap["time_s"] == pytest.approx(length / SPEED, abs=3 / RATE)
+
+
+def test_trajectory_errors_of_estimates_in_their_own_frames(default: Scenario) -> None:
+    """A 'slam' estimate = the truth in a rotated, shifted frame plus a constant 3 cm sideways error in
+    lap 2 only; an 'ekf' estimate with a drift growing with time. Reference: the constructed errors."""
+    ev = ScenarioEvaluator(default, laps_target=2)
+    drive(ev, default, lambda s: 0.0, laps=2.0)
+    t = np.asarray(ev.truth_t)
+    xy = np.asarray(ev.truth_xy)
+    c, s = math.cos(0.4), math.sin(0.4)
+    lap_end = ev.lap_ends[0]
+    for ti, (x, y) in zip(t, xy, strict=True):
+        ex = 0.03 if ti > lap_end else 0.0
+        ev.add_estimate("slam", ti, c * x - s * y + 2.0 + ex, s * x + c * y - 1.0)
+        ev.add_estimate("ekf", ti, x + 0.001 * ti, y)
+    r = ev.result()
+    lap2 = t > lap_end
+    # a constant offset over part of the run: the best alignment splits it; brute force over the shift
+    shifts = np.linspace(0.0, 0.03, 3001)
+    rms = [math.sqrt(np.mean(np.where(lap2, 0.03 - d, -d) ** 2)) for d in shifts]
+    assert r["slam_ate_rms_m"] == pytest.approx(min(rms), abs=2e-4)
+    assert r["ekf_ate_rms_m"] > 0.0
+    by_lap = {lap["lap"]: lap for lap in r["laps"]}
+    assert by_lap[1]["slam_ate_rms_m"] == pytest.approx(0.03 - shifts[int(np.argmin(rms))], abs=1e-3)
+
+
+def test_map_goal_fraction_counts_later_laps_away_from_obstacles(obstacles_right: Scenario) -> None:
+    """Goals every 0.5 s: map goals everywhere in lap 2 except near obstacles (circle there), circle goals
+    in lap 1; the fraction must be 1 (lap 1 and the obstacle stretches do not count)."""
+    sc = obstacles_right
+    ev = ScenarioEvaluator(sc, laps_target=2)
+    drive(ev, sc, lambda s: 0.0, laps=2.0)
+    p = EvalParams()
+    lap_end = ev.lap_ends[0]
+
+    def near_obstacle(t: float) -> bool:
+        s = float(np.interp(t, ev.truth_t, ev.truth_u)) % sc.track.length
+        return any(-(o.length / 2 + p.zone_before) <= math.remainder(s - o.s, sc.track.length)
+                   <= o.length / 2 + p.merge_limit for o in sc.obstacles)
+
+    for ti in np.arange(0.0, ev.t_last, 0.5):
+        ev.add_goal_method(float(ti), "map" if ti > lap_end and not near_obstacle(ti) else "circle")
+    r = ev.result()
+    assert r["map_goal_fraction"] == pytest.approx(1.0)
+    by_lap = {lap["lap"]: lap for lap in r["laps"]}
+    assert by_lap[1]["map_goal_fraction"] == 0.0 and by_lap[2]["map_goal_fraction"] == pytest.approx(1.0)
+    # now every second goal of lap 2 a line goal: the share of map goals among those counted
+    ev2 = ScenarioEvaluator(sc, laps_target=2)
+    drive(ev2, sc, lambda s: 0.0, laps=2.0)
+    counted = []
+    for k, ti in enumerate(np.arange(lap_end + 0.25, ev2.t_last, 0.5)):
+        ev2.add_goal_method(float(ti), "map" if k % 2 else "line")
+        ev2.add_goal_method(float(ti) + 0.01, "none")   # no goal: not counted
+        if not near_obstacle(float(ti)):
+            counted.append(k % 2 == 1)
+    assert 0 < sum(counted) < len(counted)
+    assert ev2.result()["map_goal_fraction"] == pytest.approx(sum(counted) / len(counted), abs=1e-4)

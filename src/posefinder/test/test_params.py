@@ -27,7 +27,7 @@ def test_unset_parameters_take_the_documented_defaults() -> None:
     settings, p = params.startup(getter({}), PoseFinderConfig)
     assert settings == params.NodeSettings("odom", "base_footprint", "map", 0.1, "move_base")
     # the README's table (thesis table 4.1), written out independently of the code
-    assert (p.CRadThresh, p.GoalDist, p.GoalAngle, p.reductionradius, p.MapCostThresh) == (6.0, 4.0, 0.33, 2.0, 50)
+    assert (p.CRadThresh, p.GoalDist, p.GoalAngle, p.reductionradius, p.MapCostThresh) == (6.0, 4.0, 0.33, 0.1, 50)
     assert (p.rate, p.prediction_timeout, p.max_extrapolation, p.min_goal_dist) == (2.0, 3.0, 0.5, 1.0)
     assert (p.lane_width, p.min_points, p.use_map, p.map_timeout) == (0.9, 3, True, 10.0)
     assert p.map_fov == pytest.approx(2 * math.pi / 3, abs=1e-4)

@@ -27,6 +27,15 @@ Definitions (all lengths along the course are arc lengths of the centre line):
 - controller rate misses: the navigator's cumulative `controller_rate_misses` counter if it
   publishes one, else the count of WARN+ log lines containing "missed its desired rate" and
   "control" (throttled lines: a lower bound).
+- laps: per lap (lap 1 from the start to the sample completing it, a last incomplete lap flagged
+  `complete: false`): time, mean speed, rms / max lane offset outside obstacle zones, departures
+  (by the lap they began in), and the trajectory errors and map-goal fraction below.
+- trajectory error (`slam_ate_rms_m`, `ekf_ate_rms_m`): of the SLAM's pose in the map and of the EKF's
+  in odom against the truth, after the best rigid alignment over the whole run (evo's APE with
+  --align, carolo_eval.trajectory); per lap, the rms of the same errors within the lap.
+- map-goal fraction: of the goals the PoseFinder sent (its `method` reports, not `none`) from lap 2
+  on, away from every obstacle (outside `zone_before` before and `merge_limit` after it, either
+  lane), the share taken from the map; lap 1 maps.
 """
 from __future__ import annotations
 
@@ -37,6 +46,8 @@ from pathlib import Path
 import numpy as np
 from carolo_course.config import load_robot_config
 from carolo_course.track import Obstacle, Scenario
+
+from carolo_eval.trajectory import absolute_trajectory_error
 
 RATE_MISS_TEXT = "missed its desired rate"
 
@@ -70,6 +81,7 @@ class Episode:
     t_end: float | None = None
     max_offset: float = 0.0
     zone: tuple[int, int] | None = None   # (obstacle index, lap) if it began in an obstacle zone
+    lap: int = 1                          # the lap it began in
 
 
 @dataclass
@@ -83,6 +95,15 @@ class Encounter:
     t_pass: float | None = None
     alongside_episode: int | None = None  # index of the out-of-lane episode under way alongside
     alongside_seen: bool = False
+
+
+@dataclass
+class LapAccumulator:
+    t_start: float
+    distance: float = 0.0
+    sq_sum: float = 0.0
+    samples_outside: int = 0
+    max_offset: float = 0.0
 
 
 @dataclass
@@ -136,6 +157,12 @@ class ScenarioEvaluator:
         self.rtf_reports: list[tuple[float, float]] = []
         self.rate_miss_logs: list[tuple[float, str]] = []
         self.miss_counter: list[tuple[float, int]] = []
+        self.lap_acc: list[LapAccumulator] = []
+        self.truth_t: list[float] = []
+        self.truth_xy: list[tuple[float, float]] = []
+        self.truth_u: list[float] = []
+        self.estimates: dict[str, list[tuple[float, float, float]]] = {}
+        self.goal_methods: list[tuple[float, str]] = []
 
     # -- input ------------------------------------------------------------------------------
     def add_pose(self, t: float, x: float, y: float) -> None:
@@ -156,12 +183,16 @@ class ScenarioEvaluator:
                 ds = math.remainder(ds, self.tr.length)
             if abs(ds) < 1.0:  # a jump of the projection between distant segments is no motion
                 self.u += ds
-            self.distance += math.hypot(x - self.xy_prev[0], y - self.xy_prev[1])
+            step = math.hypot(x - self.xy_prev[0], y - self.xy_prev[1])
+            self.distance += step
+            self.lap_acc[-1].distance += step
         self.s_prev, self.xy_prev, self.t_last = s, (x, y), t
         self.samples += 1
+        self.truth_t.append(t)
+        self.truth_xy.append((x, y))
+        self.truth_u.append(self.u)
+        lap = self.lap_acc[-1]
         lap_done = self.u - self.u0 >= (len(self.lap_ends) + 1) * self.tr.length
-        if lap_done:
-            self.lap_ends.append(t)
         lane = off - self.right
         self.lane_offset = lane
         zone = self._zone(self.u)
@@ -171,9 +202,15 @@ class ScenarioEvaluator:
             self.sq_sum += lane * lane
             self.samples_outside += 1
             self.max_offset = max(self.max_offset, abs(lane))
+            lap.sq_sum += lane * lane
+            lap.samples_outside += 1
+            lap.max_offset = max(lap.max_offset, abs(lane))
         self._episode(self.lane_episodes, abs(lane), self.limit, t, zone)
         self._episode(self.road_episodes, abs(off), self.tr.lane_width, t, None)
         self._encounters(t)
+        if lap_done:
+            self.lap_ends.append(t)
+            self.lap_acc.append(LapAccumulator(t))
         if lap_done and self.laps_target is not None and self.laps >= self.laps_target:
             self.stop()  # the run ends with the sample completing its last lap
 
@@ -194,6 +231,15 @@ class ScenarioEvaluator:
     def add_miss_counter(self, t: float, count: int) -> None:
         self._event("miss_counter", t, int(count))
 
+    def add_estimate(self, source: str, t: float, x: float, y: float) -> None:
+        """A pose estimate of `source` ("slam", "ekf") in its own frame at sim time t."""
+        if math.isfinite(t) and math.isfinite(x) and math.isfinite(y):
+            self._event("estimate", t, (source, x, y))
+
+    def add_goal_method(self, t: float, method: str) -> None:
+        """The PoseFinder's source of its goal at t ("map", "circle", "line", "none")."""
+        self._event("method", t, str(method))
+
     def stop(self) -> None:
         """Freeze at the last truth sample: later events are ignored."""
         if self.started:
@@ -202,7 +248,7 @@ class ScenarioEvaluator:
             # events stamped after the last truth sample arrived before the freeze: an offline
             # evaluation over the same window must see exactly the same ones
             for events in (self.contacts, self.road_flags, self.rtf_reports, self.rate_miss_logs,
-                           self.miss_counter):
+                           self.miss_counter, self.goal_methods, *self.estimates.values()):
                 events[:] = [e for e in events if self.window.contains(e[0])]
         self.stopped = True
 
@@ -228,6 +274,7 @@ class ScenarioEvaluator:
         self.started = True
         self.t_first = t
         self.u0 = self.u = s
+        self.lap_acc.append(LapAccumulator(t))
         self.window = Window(t, self.window.stop)
         pending, self.pending = self.pending, []
         for kind, te, value in pending:
@@ -250,6 +297,11 @@ class ScenarioEvaluator:
             self.rate_miss_logs.append((t, value))
         elif kind == "miss_counter":
             self.miss_counter.append((t, value))
+        elif kind == "estimate":
+            source, x, y = value
+            self.estimates.setdefault(source, []).append((t, x, y))
+        elif kind == "method":
+            self.goal_methods.append((t, value))
 
     def _obstacle_d(self, u: float, ob: Obstacle) -> tuple[float, int]:
         """Signed distance along the course from the obstacle's centre to the robot at unwrapped
@@ -271,7 +323,7 @@ class ScenarioEvaluator:
                  zone: tuple[int, int] | None) -> None:
         current = episodes[-1] if episodes and episodes[-1].t_end is None else None
         if current is None and value > limit:
-            episodes.append(Episode(self.u, t, max_offset=value, zone=zone))
+            episodes.append(Episode(self.u, t, max_offset=value, zone=zone, lap=len(self.lap_ends) + 1))
         elif current is not None:
             current.max_offset = max(current.max_offset, value)
             if value < limit - self.p.hysteresis:
@@ -334,6 +386,7 @@ class ScenarioEvaluator:
         if self.laps_target is not None and self.laps >= self.laps_target:
             encounters = [e for e in encounters if e.lap <= self.laps_target]
         avoid = [self._avoidance(e, contacts) for e in encounters]
+        errors = self._trajectory_errors()
         right = [a for a in avoid if a["lane"] == "right" and "merge_distance_m" in a]
         merges = [a["merge_distance_m"] for a in right if a["merge_distance_m"] is not None]
         departures = [e for e in self.lane_episodes if e.zone is None]
@@ -384,8 +437,79 @@ class ScenarioEvaluator:
             "controller_rate_misses": misses,
             "controller_rate_misses_source": miss_source,
             "rate_miss_warnings": len(self.rate_miss_logs),
+            "laps": self._lap_results(departures, errors),
+            **{f"{source}_ate_rms_m": _r(e.rms, 4) if e else None for source, e in errors.items()},
+            **{f"{source}_ate_max_m": _r(e.max, 4) if e else None for source, e in errors.items()},
+            "map_goal_fraction": _r(self._map_goal_fraction(), 4),
             "params": asdict(self.p),
         }
+
+    # -- per lap, trajectory errors, map goals ------------------------------------------------
+    def _lap_of(self, t: np.ndarray) -> np.ndarray:
+        """1-based lap of each time (the sample completing a lap belongs to it)."""
+        return np.searchsorted(np.asarray(self.lap_ends), t, side="left") + 1
+
+    def _trajectory_errors(self) -> dict:
+        truth_t, truth_xy = np.asarray(self.truth_t), np.asarray(self.truth_xy).reshape(-1, 2)
+        out = {}
+        for source in ("slam", "ekf"):
+            samples = [e for e in self.estimates.get(source, []) if self.window.contains(e[0])]
+            if not samples:
+                out[source] = None
+                continue
+            est = np.asarray(samples)
+            out[source] = absolute_trajectory_error(est[:, 0], est[:, 1:], truth_t, truth_xy)
+        return out
+
+    def _lap_results(self, departures: list[Episode], errors: dict) -> list[dict]:
+        ends = [*self.lap_ends, self.t_last] if self.started else []
+        laps = []
+        methods = self._goal_methods_by_lap()
+        for i, acc in enumerate(self.lap_acc[: len(ends)]):
+            complete = i < len(self.lap_ends)
+            duration = ends[i] - acc.t_start
+            if not complete and duration <= 0.0:
+                continue  # the run ended with the sample completing the last lap
+            lap = {"lap": i + 1, "complete": complete, "time_s": _r(duration),
+                   "mean_speed_mps": _r(acc.distance / duration if duration > 0 else 0.0),
+                   "rms_lane_offset_m": _r(math.sqrt(acc.sq_sum / acc.samples_outside)
+                                           if acc.samples_outside else 0.0),
+                   "max_lane_offset_m": _r(acc.max_offset),
+                   "lane_departures": sum(1 for e in departures if e.lap == i + 1)}
+            for source, e in errors.items():
+                if e is not None:
+                    mine = e.errors[self._lap_of(e.stamps) == i + 1]
+                    lap[f"{source}_ate_rms_m"] = _r(float(np.sqrt(np.mean(mine**2))), 4) if mine.size else None
+            if methods:
+                sent = methods.get(i + 1, [])
+                lap["map_goal_fraction"] = _r(sum(sent) / len(sent), 4) if sent else None
+            laps.append(lap)
+        return laps
+
+    def _obstacle_free(self, u: float) -> bool:
+        for ob in self.sc.obstacles:
+            d, _ = self._obstacle_d(u, ob)
+            if -(ob.length / 2 + self.p.zone_before) <= d <= ob.length / 2 + self.p.merge_limit:
+                return False
+        return True
+
+    def _goal_methods_by_lap(self) -> dict[int, list[bool]]:
+        """Per lap, for every goal sent away from obstacles: was it a map goal."""
+        sent = [(t, m) for t, m in self.goal_methods if m != "none" and self.window.contains(t)]
+        if not sent or not self.truth_t:
+            return {}
+        t = np.array([t for t, _ in sent])
+        u = np.interp(t, self.truth_t, self.truth_u)
+        laps = self._lap_of(t)
+        out: dict[int, list[bool]] = {}
+        for (_, method), ui, lap in zip(sent, u, laps, strict=True):
+            if self._obstacle_free(float(ui)):
+                out.setdefault(int(lap), []).append(method == "map")
+        return out
+
+    def _map_goal_fraction(self) -> float | None:
+        later = [m for lap, ms in self._goal_methods_by_lap().items() if lap >= 2 for m in ms]
+        return sum(later) / len(later) if later else None
 
 
 def _r(v: float | None, digits: int = 3) -> float | None:

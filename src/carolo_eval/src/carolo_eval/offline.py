@@ -54,7 +54,7 @@ def evaluate_bag(path: Path, scenario: str | None = None, window: Window | None 
         laps = (info or {}).get("laps")
         ev = ScenarioEvaluator(load_scenario(scenario), params, window, int(laps) if laps else None)
         # each topic in its own time order (the bag interleaves by arrival)
-        for topic, msg, _ in bag.read_messages(topics=METRIC_TOPICS):
-            feed(ev, topic, msg)
+        for topic, msg, t in bag.read_messages(topics=METRIC_TOPICS):
+            feed(ev, topic, msg, t.to_sec())
     ev.stop()
     return ev.result()

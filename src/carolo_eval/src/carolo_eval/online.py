@@ -10,23 +10,24 @@ from pathlib import Path
 import rosbag
 import rospy
 from actionlib_msgs.msg import GoalID
-from geometry_msgs.msg import PoseStamped, Twist
+from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, Twist
 from move_base_msgs.msg import MoveBaseActionGoal, MoveBaseActionResult
 from nav_msgs.msg import Odometry
 from nav_msgs.msg import Path as PathMsg
 from rosgraph_msgs.msg import Log
 from std_msgs.msg import String, UInt32
 
-from carolo_eval.feed import CONTACTS, MISS_COUNTER, ROAD, ROSOUT, STATS, TRUTH, feed
+from carolo_eval.feed import CONTACTS, EKF_ODOM, GOAL_METHOD, MISS_COUNTER, ROAD, ROSOUT, SLAM_POSE, STATS, TRUTH, feed
 from carolo_eval.metrics import ScenarioEvaluator
 from carolo_msgs.msg import Contacts, Road
 
 QUEUE = 2000  # large: a dropped truth sample would be missing from both the figures and the bag
-METRIC_TYPES = {TRUTH: Odometry, CONTACTS: Contacts, ROAD: Road, STATS: String, ROSOUT: Log, MISS_COUNTER: UInt32}
+METRIC_TYPES = {TRUTH: Odometry, CONTACTS: Contacts, ROAD: Road, STATS: String, ROSOUT: Log, MISS_COUNTER: UInt32,
+                SLAM_POSE: PoseWithCovarianceStamped, EKF_ODOM: Odometry, GOAL_METHOD: String}
 # recorded only: the navigation's context (the EKF's odometry against the truth, goals, plans, commands)
-CONTEXT_TYPES = {"/odometry/filtered": Odometry, "/move_base/goal": MoveBaseActionGoal,
+CONTEXT_TYPES = {"/move_base/goal": MoveBaseActionGoal,
                  "/move_base/result": MoveBaseActionResult, "/move_base/cancel": GoalID,
-                 "/posefinder/goal": PoseStamped, "/posefinder/method": String, "/cmd_vel": Twist,
+                 "/posefinder/goal": PoseStamped, "/cmd_vel": Twist,
                  "/move_base/GlobalPlanner/plan": PathMsg, "/move_base/TebLocalPlannerROS/local_plan": PathMsg}
 
 
@@ -43,13 +44,14 @@ class OnlineEvaluator:
 
     def _callback(self, topic: str, evaluate: bool):
         def on_message(msg) -> None:
+            received = rospy.Time.now()
             with self.lock:
                 if self.bag is not None:
                     header = getattr(msg, "header", None)
-                    stamp = header.stamp if header is not None and not header.stamp.is_zero() else rospy.Time.now()
+                    stamp = header.stamp if header is not None and not header.stamp.is_zero() else received
                     self.bag.write(topic, msg, stamp)
                 if evaluate:
-                    feed(self.ev, topic, msg)
+                    feed(self.ev, topic, msg, received.to_sec())
         return on_message
 
     def write(self, topic: str, msg) -> None:

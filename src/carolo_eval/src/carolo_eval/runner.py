@@ -23,6 +23,7 @@ import rosgraph
 import rospkg
 import rospy
 from carolo_course.track import CourseError, load_scenario
+from carolo_testing.bench_util import node_pid, process_cpu_seconds
 from carolo_testing.session import free_port
 from std_msgs.msg import String
 
@@ -38,11 +39,46 @@ DRAIN = 1.0              # s of wall time for late messages stamped inside the w
 SUMMARY_KEYS = ["status", "laps_completed", "distance_m", "duration_s", "mean_speed_mps", "lane_departures",
                 "offroad_events", "collisions", "obstacles_total", "obstacles_passed", "merges_within_2m",
                 "max_merge_distance_m", "rms_lane_offset_m", "max_lane_offset_m", "detection_rate",
-                "real_time_factor", "controller_rate_misses"]
+                "real_time_factor", "controller_rate_misses", "slam_ate_rms_m", "ekf_ate_rms_m",
+                "map_goal_fraction", "slam_cpu_share"]
+
+
+SLAM_NODE = "/carolo_slam"
 
 
 class StartError(RuntimeError):
     """The run could not start; the message says why."""
+
+
+class CpuProbe:
+    """CPU seconds of one node against wall time, sampled at the start and at every lap's end."""
+
+    def __init__(self, node: str | None, wait: float = 15.0) -> None:
+        """`node` None: no probe (every share is None); else its pid, waiting up to `wait` s of wall
+        time for the node to register (it starts with the launch, beside the simulator)."""
+        self.pid: int | None = None
+        deadline = time.monotonic() + wait
+        while node is not None and self.pid is None:
+            try:
+                self.pid = node_pid(node, "/run_scenario")
+            except Exception as e:  # noqa: BLE001 - not registered yet (the master's lookup fails)
+                if time.monotonic() > deadline:
+                    print(f"run_scenario: no pid of {node} ({e}): no slam_cpu_share", file=sys.stderr)
+                    break
+                time.sleep(0.2)
+        self.samples: list[tuple[float, float]] = []
+        self.sample()
+
+    def sample(self) -> None:
+        if self.pid is not None:
+            self.samples.append((time.monotonic(), process_cpu_seconds(self.pid)))
+
+    def share(self, first: int = 0, last: int = -1) -> float | None:
+        """CPU seconds per wall second (1.0 = one core) between two samples."""
+        if self.pid is None or len(self.samples) < 2:
+            return None
+        (w0, c0), (w1, c1) = self.samples[first], self.samples[last]
+        return round((c1 - c0) / (w1 - w0), 4) if w1 > w0 else None
 
 
 def parse(argv: list[str]) -> argparse.Namespace:
@@ -145,12 +181,16 @@ def wait_first_sample(ev: ScenarioEvaluator, launch: Process, timeout: float) ->
 
 
 def drive(a: argparse.Namespace, ev: ScenarioEvaluator, online: OnlineEvaluator, launch: Process,
-          sim_limit: float, wall_limit: float) -> str:
+          sim_limit: float, wall_limit: float, slam_cpu: CpuProbe) -> str:
     """Until the laps are done or a limit is hit; returns the status."""
     wall0 = time.monotonic()
     last_print = 0.0
     status = "completed"
+    laps_sampled = 0
     while ev.laps < a.laps:
+        if ev.laps > laps_sampled:
+            laps_sampled = ev.laps
+            slam_cpu.sample()
         if not launch.alive():
             status = "launch ended"
             break
@@ -163,6 +203,7 @@ def drive(a: argparse.Namespace, ev: ScenarioEvaluator, online: OnlineEvaluator,
                   f"laps {ev.laps}/{a.laps}", flush=True)
         time.sleep(0.05)
     online.stop()
+    slam_cpu.sample()
     time.sleep(DRAIN)  # messages stamped inside the window may still be on their way
     online.write(WINDOW, String(json.dumps({"start": ev.window.start, "stop": ev.window.stop})))
     return status
@@ -193,7 +234,8 @@ def run(a: argparse.Namespace) -> tuple[int, dict]:
                          a.out / "launch.log")
         wait_first_sample(ev, launch, START_TIMEOUT)
         wall_start = time.monotonic()
-        status = drive(a, ev, online, launch, sim_limit, wall_limit)
+        slam_cpu = CpuProbe(SLAM_NODE if args.get("slam", "false").lower() == "true" else None)
+        status = drive(a, ev, online, launch, sim_limit, wall_limit, slam_cpu)
         wall_run = time.monotonic() - wall_start
     finally:
         try:
@@ -205,6 +247,7 @@ def run(a: argparse.Namespace) -> tuple[int, dict]:
             rospy.signal_shutdown("run_scenario done")
             core.stop()
     result = online.result()
+    add_slam_cpu(result, slam_cpu)
     result.update({"status": status, "laps_requested": a.laps, "launch": a.launch, "launch_args": args,
                    "wall_duration_s": round(wall_run, 2), "bag": str(bag) if bag else None, "bag_closed": closed})
     if bag is not None and closed:
@@ -212,6 +255,15 @@ def run(a: argparse.Namespace) -> tuple[int, dict]:
         result.update({"bag_truth_samples": in_bag, "bag_complete": in_bag == result["samples"]})
     (a.out / "metrics.json").write_text(json.dumps(result, indent=2) + "\n")
     return (0 if status == "completed" else 3), result
+
+
+def add_slam_cpu(result: dict, probe: CpuProbe) -> None:
+    """`slam_cpu_share` over the run and per lap (wall-clock laps: the probe samples at lap ends)."""
+    result["slam_cpu_share"] = probe.share()
+    if probe.pid is None:
+        return
+    for i, lap in enumerate(result["laps"]):
+        lap["slam_cpu_share"] = probe.share(i, i + 1) if i + 1 < len(probe.samples) else None
 
 
 def print_summary(result: dict, out: Path) -> None:

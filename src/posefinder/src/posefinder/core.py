@@ -23,6 +23,7 @@ from posefinder.geometry import (
     fit_circle,
     fit_line,
     mean_goal,
+    wrap_angle,
 )
 from posefinder.map_goal import Grid, map_goal
 
@@ -38,7 +39,7 @@ class Params:
     CRadThresh: float = 6.0          # m (0.5–20): larger fitted radii use the line fit
     GoalDist: float = 4.0            # m (0.5–20): keep below half the costmap width
     GoalAngle: float = 0.33          # π (0.1–2): the circle goal's arc is capped at this angle
-    reductionradius: float = 2.0     # m (0.25–2.5): map cells closer than this merge
+    reductionradius: float = 0.1     # m (0.05–2.5): map cells closer than this merge (not the markings)
     MapCostThresh: float = 50.0      # (0–100): map cells above this are road markings
     rate: float = 2.0                # Hz: a new goal this often, so it is never reached
     prediction_timeout: float = 3.0  # s a fit stays valid without a new one
@@ -302,20 +303,20 @@ class PoseFinder:
         fitted = None
         if self.prediction_valid(now):
             fitted = goal_from_prediction(self.prediction, robot, p)
-        mapped = self._map_goal(robot, now, odom_to_map, fitted)
+        mapped = self._map_goal(robot, now, odom_to_map)
         return mapped or fitted
 
-    def _map_goal(self, robot: Pose2D, now: float, odom_to_map: Pose2D | None, fitted: Goal | None) -> Goal | None:
+    def _map_goal(self, robot: Pose2D, now: float, odom_to_map: Pose2D | None) -> Goal | None:
         p = self.params
         if not p.use_map or self.grid is None or odom_to_map is None or not fresh(self.grid_stamp, now, p.map_timeout):
             return None
         robot_map = odom_to_map.compose(robot)
-        found = map_goal(self.grid, robot_map, p.GoalDist, p.MapCostThresh, p.map_fov, p.reductionradius)
+        found = map_goal(self.grid, robot_map, p.GoalDist, p.MapCostThresh, p.map_fov, p.reductionradius,
+                         p.lane_width)
         if found is None:
             return None
         centre = odom_to_map.to_local(np.array([[found.x, found.y]]))[0]
-        # the mean of the markings is the road's middle; the yaw comes from the approximation
-        yaw = fitted.yaw if fitted else math.atan2(centre[1] - robot.y, centre[0] - robot.x)
+        yaw = wrap_angle(found.yaw - odom_to_map.yaw)   # the road's direction in odom
         half = p.lane_width / 2
         goal = Goal(float(centre[0] + half * math.sin(yaw)), float(centre[1] - half * math.cos(yaw)), yaw, "map")
         return goal if goal.finite() else None

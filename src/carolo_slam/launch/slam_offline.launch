@@ -1,0 +1,14 @@
+<launch>
+  <!-- carolo_slam's core on a recorded bag (RoadPointCloud2 and tf), one cloud after the other as fast as
+       one core runs it; writes the poses and the processing time to `output` (JSON). Ends with the bag. -->
+  <arg name="bag" doc="the recorded bag (sim_nav.launch record:=...)"/>
+  <arg name="output" doc="the JSON file to write"/>
+  <arg name="config" doc="parameter YAML (the deployed one: carolo_bringup/config/slam.yaml)"/>
+  <arg name="cloud_topic" default="/RoadPointCloud2"/>
+  <node pkg="carolo_slam" type="slam_offline" name="slam_offline" output="screen" required="true">
+    <rosparam command="load" file="$(arg config)"/>
+    <param name="bag" value="$(arg bag)"/>
+    <param name="output" value="$(arg output)"/>
+    <param name="cloud_topic" value="$(arg cloud_topic)"/>
+  </node>
+</launch>
