@@ -8,6 +8,7 @@ from collections.abc import Callable
 import numpy as np
 import pytest
 from carolo_course.track import Scenario, load_scenario
+from carolo_eval.metrics import FREE_DRIVE_S as FREE_DRIVE
 from carolo_eval.metrics import EvalParams, ScenarioEvaluator, Window
 
 RATE = 20.0   # Hz of the constructed ground truth
@@ -362,3 +363,51 @@ def test_map_goal_fraction_counts_later_laps_away_from_obstacles(obstacles_right
             counted.append(k % 2 == 1)
     assert 0 < sum(counted) < len(counted)
     assert ev2.result()["map_goal_fraction"] == pytest.approx(sum(counted) / len(counted), abs=1e-4)
+
+
+def test_free_drive_score_is_the_distance_in_120_s_minus_5_m_per_departure(default: Scenario) -> None:
+    """At SPEED along the centre line the course distance after 120 s is 120 m; one departure at s 12 m
+    (inside the 120 s) and one at s 20 m of lap 3 (after them) cost 5 m for the first only."""
+    limit = (0.9 - 0.449) / 2
+    length = default.track.length
+    ev = ScenarioEvaluator(default)
+
+    def profile(u: float) -> float:
+        return bump(12.0, limit + 0.05)(u) + bump(2 * length + 20.0, limit + 0.05)(u)
+
+    drive(ev, default, profile, laps=2.9, wrap=False)
+    r = ev.result()
+    assert r["lane_departures"] == 2
+    assert r["free_drive_complete"] and r["free_drive_departures"] == 1
+    # the clock starts with the first sample past start_motion: a sample (1 / RATE s) later
+    assert r["free_drive_distance_m"] == pytest.approx(FREE_DRIVE * SPEED, abs=2 * SPEED / RATE)
+    assert r["free_drive_score_m"] == pytest.approx(r["free_drive_distance_m"] - 5.0, abs=1e-3)
+    short = ScenarioEvaluator(default)
+    drive(short, default, lambda s: 0.0, laps=0.5)
+    rs = short.result()
+    assert not rs["free_drive_complete"] and rs["free_drive_score_m"] == pytest.approx(0.5 * length, abs=0.3)
+
+
+def test_obstacle_score_over_three_laps(obstacles_right: Scenario) -> None:
+    """Four laps of clean passes, except obstacle 1 merged late in lap 2 and obstacle 0 hit in lap 3:
+    3 laps × 5 obstacles × 10 − 10 (late: 0 instead of 10) − 20 (hit: −10 instead of 10); lap 4 not counted."""
+    sc = obstacles_right
+    length = sc.track.length
+    clean = avoidance_profile(sc, back_start=1.0)
+    late = avoidance_profile(sc, back_start=2.5, back_len=1.0)
+
+    def profile(u: float) -> float:
+        lap, s = int(u // length), u % length
+        near_1 = abs(s - sc.obstacles[1].s) < 4.0
+        return late(s) if lap == 1 and near_1 else clean(s)
+
+    ev = ScenarioEvaluator(sc, laps_target=4)
+    t_hit = (2 * length + sc.obstacles[0].s) / SPEED
+    for k in range(20):
+        ev.add_contact(t_hit + k * 0.005, ["obstacle_0"])
+    drive(ev, sc, profile, laps=4.0, wrap=False)
+    r = ev.result()
+    assert r["laps_completed"] == 4
+    assert r["obstacle_score_laps"] == 3 and r["obstacle_score_max"] == 150
+    assert r["obstacle_score"] == 150 - 10 - 20
+    assert r["obstacle_score_time_s"] == pytest.approx(sum(r["lap_times_s"][:3]), abs=1e-2)

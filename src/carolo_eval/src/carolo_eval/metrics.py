@@ -33,6 +33,11 @@ Definitions (all lengths along the course are arc lengths of the centre line):
 - trajectory error (`slam_ate_rms_m`, `ekf_ate_rms_m`): of the SLAM's pose in the map and of the EKF's
   in odom against the truth, after the best rigid alignment over the whole run (evo's APE with
   --align, carolo_eval.trajectory); per lap, the rms of the same errors within the lap.
+- competition scores (regulations.md): `free_drive_score_m` = the distance covered along the course
+  in the first FREE_DRIVE_S seconds of the run minus 5 m per lane departure begun in them (the rules'
+  "two wheels across a marking" is our body crossing one); `obstacle_score` over the first three laps:
+  per obstacle meeting in a completed lap +10 for a pass without contact (on the right lane with the
+  merge within 2 m), 0 for a later merge, −10 for a collision; with the time those laps took.
 - map-goal fraction: of the goals the PoseFinder sent (its `method` reports, not `none`) from lap 2
   on, away from every obstacle (outside `zone_before` before and `merge_limit` after it, either
   lane), the share taken from the map; lap 1 maps.
@@ -50,6 +55,10 @@ from carolo_course.track import Obstacle, Scenario
 from carolo_eval.trajectory import absolute_trajectory_error
 
 RATE_MISS_TEXT = "missed its desired rate"
+FREE_DRIVE_S = 120.0          # s of the Free Drive
+DEPARTURE_PENALTY_M = 5.0     # m per lane departure in the Free Drive
+OBSTACLE_POINTS = 10          # per static obstacle: + for a clean pass, − for a collision
+OBSTACLE_LAPS = 3             # laps of the Obstacle Evasion Course
 
 
 def robot_width(config: Path | str | None = None) -> float:
@@ -441,8 +450,34 @@ class ScenarioEvaluator:
             **{f"{source}_ate_rms_m": _r(e.rms, 4) if e else None for source, e in errors.items()},
             **{f"{source}_ate_max_m": _r(e.max, 4) if e else None for source, e in errors.items()},
             "map_goal_fraction": _r(self._map_goal_fraction(), 4),
+            **self._free_drive(departures),
+            **self._obstacle_score(avoid),
             "params": asdict(self.p),
         }
+
+    # -- competition scores -------------------------------------------------------------------
+    def _free_drive(self, departures: list[Episode]) -> dict:
+        if not self.started:
+            return {"free_drive_score_m": None, "free_drive_distance_m": None, "free_drive_complete": False}
+        end = self.t_first + FREE_DRIVE_S
+        covered = float(np.interp(min(end, self.t_last), self.truth_t, self.truth_u)) - self.u0
+        penalties = sum(1 for e in departures if e.t_start <= end)
+        return {"free_drive_score_m": _r(covered - DEPARTURE_PENALTY_M * penalties),
+                "free_drive_distance_m": _r(covered), "free_drive_departures": penalties,
+                "free_drive_complete": self.t_last >= end}
+
+    def _obstacle_score(self, avoid: list[dict]) -> dict:
+        laps = min(self.laps, OBSTACLE_LAPS)   # completed laps only: the attempt counts after a full lap
+        counted = [a for a in avoid if a["lap"] <= laps]
+        score = 0
+        for a in counted:
+            if a["collided"]:
+                score -= OBSTACLE_POINTS
+            elif a["passed"] and (a["lane"] != "right" or a.get("merged_within_2m")):
+                score += OBSTACLE_POINTS
+        time = (self.lap_ends[laps - 1] - self.t_first) if laps else None
+        return {"obstacle_score": score, "obstacle_score_max": OBSTACLE_POINTS * len(self.sc.obstacles) * laps,
+                "obstacle_score_laps": laps, "obstacle_score_time_s": _r(time)}
 
     # -- per lap, trajectory errors, map goals ------------------------------------------------
     def _lap_of(self, t: np.ndarray) -> np.ndarray:

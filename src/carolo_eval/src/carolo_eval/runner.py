@@ -40,7 +40,7 @@ SUMMARY_KEYS = ["status", "laps_completed", "distance_m", "duration_s", "mean_sp
                 "offroad_events", "collisions", "obstacles_total", "obstacles_passed", "merges_within_2m",
                 "max_merge_distance_m", "rms_lane_offset_m", "max_lane_offset_m", "detection_rate",
                 "real_time_factor", "controller_rate_misses", "slam_ate_rms_m", "ekf_ate_rms_m",
-                "map_goal_fraction", "slam_cpu_share"]
+                "map_goal_fraction", "slam_cpu_share", "free_drive_score_m", "obstacle_score", "obstacle_score_max"]
 
 
 SLAM_NODE = "/carolo_slam"
