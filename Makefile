@@ -4,7 +4,7 @@ SCENARIO ?= default
 LAPS ?= 1
 PYTEST_ARGS ?=
 
-.PHONY: all bootstrap build sim sim-oracle test bench lint screenshot clean
+.PHONY: all bootstrap build sim sim-oracle test bench sweep lint screenshot clean
 
 all: build
 
@@ -29,6 +29,13 @@ test: build
 
 bench: build
 	@bash tools/run.sh python tools/bench.py
+
+# the speed sweep (issue 14): one lap per max speed and random course, table + bench-results/speed_sweep.json
+SPEEDS ?= 0.7 0.9 1.1 1.2
+SEEDS ?= 1-10
+OBSTACLES ?= right
+sweep: build
+	@bash tools/run.sh rosrun carolo_eval speed_sweep --speeds $(SPEEDS) --seeds $(SEEDS) --obstacles $(OBSTACLES)
 
 lint: bootstrap
 	@bash tools/run.sh ruff check src tests tools

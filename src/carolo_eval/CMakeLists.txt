@@ -9,6 +9,7 @@ catkin_package(CATKIN_DEPENDS rospy carolo_msgs nav_msgs std_msgs rosgraph_msgs)
 
 catkin_install_python(PROGRAMS nodes/tester nodes/road_evaluation scripts/run_scenario scripts/bag_metrics
   scripts/offline_lap scripts/replay_check scripts/bag_goal_quality scripts/odometry_test scripts/run_lap scripts/screenshot
+  scripts/speed_sweep
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

@@ -11,6 +11,7 @@
   <arg name="duration" default="0"/>
   <arg name="config_dir" default="$(find carolo_bringup)/config"/>
   <arg name="slam" default="false"/>                <!-- carolo_slam on RoadPointCloud2: map, map -> odom -->
+  <arg name="max_vel_x" default=""/>                <!-- overrides TebLocalPlannerROS/max_vel_x (the speed sweep) -->
 
   <include file="$(find carolo_sim)/launch/sim.launch">
     <arg name="scenario" value="$(arg scenario)"/>
@@ -41,6 +42,7 @@
 
   <node pkg="carolo_navigation" type="move_base" name="move_base" output="screen">
     <rosparam command="load" file="$(arg config_dir)/navigation.yaml"/>
+    <param if="$(eval max_vel_x != '')" name="TebLocalPlannerROS/max_vel_x" value="$(arg max_vel_x)" type="double"/>
   </node>
 
   <node pkg="posefinder" type="posefinder" name="posefinder" output="screen">
