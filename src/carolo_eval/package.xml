@@ -27,6 +27,8 @@
   <exec_depend>carolo_localization</exec_depend>
   <exec_depend>road_detection</exec_depend>
   <exec_depend>posefinder</exec_depend>
+  <exec_depend>carolo_slam</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rosgraph</exec_depend>
   <exec_depend>rospkg</exec_depend>

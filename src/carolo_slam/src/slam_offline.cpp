@@ -6,6 +6,7 @@
 
 #include "carolo_slam/cloud_conversion.h"
 #include "carolo_slam/graph_slam.h"
+#include "carolo_slam/map_io.h"
 #include "carolo_slam/ros_options.h"
 
 #include <carolo_params/params.h>
@@ -33,11 +34,15 @@ struct OfflineSettings {
   std::string bag;
   std::string output;
   std::string cloud_topic;
+  std::string map_output;  // base path of the final map (map_server format); empty: none
+  double end_time = 0.0;   // s: clouds stamped later are not used (0: the whole bag)
 };
 
 struct CloudOutcome {
   double stamp = 0.0;
   ScanResult result;
+  double cpu_ms = 0.0;          // this cloud's SLAM work (with an optimisation that fell due)
+  double grid_memory_mb = 0.0;  // the submaps' grids after it
 };
 
 // rosbag record stores a relative topic name as given: "RoadPointCloud2" and "/RoadPointCloud2" are one topic.
@@ -46,7 +51,9 @@ std::vector<std::string> bothSpellings(const std::string& topic) {
   return {bare, "/" + bare};
 }
 
-double cpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+double cpuSeconds() {
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
 
 // Every transform of the bag: clouds need the odometry at their own stamps, which a bag may hold later.
 void loadTransforms(const rosbag::Bag& bag, tf2::BufferCore* buffer) {
@@ -76,17 +83,21 @@ class OfflineRun {
       return false;
     }
     const double start = cpuSeconds();
-    const CloudPoints points = extractPoints(cloud, tf2::transformToEigen(robot_to_cloud), frames_.min_z, frames_.max_z);
+    const CloudPoints points =
+        extractPoints(cloud, tf2::transformToEigen(robot_to_cloud), frames_.min_z, frames_.max_z);
     if (!points.problem.empty()) {
       ++skipped_malformed_;
       return false;
     }
     const auto& t = odom_to_robot.transform;
     out->stamp = cloud.header.stamp.toSec();
-    out->result = slam_.addScan(out->stamp, Pose2D(t.translation.x, t.translation.y, tf2::getYaw(t.rotation)),
-                                points.points);
+    out->result =
+        slam_.addScan(out->stamp, Pose2D(t.translation.x, t.translation.y, tf2::getYaw(t.rotation)), points.points);
     if (slam_.optimizationPending()) slam_.runOptimization();
-    *cpu += cpuSeconds() - start;
+    const double used = cpuSeconds() - start;
+    *cpu += used;
+    out->cpu_ms = 1e3 * used;
+    out->grid_memory_mb = slam_.stats().grid_memory_bytes / 1e6;
     return true;
   }
 
@@ -101,8 +112,8 @@ class OfflineRun {
   int skipped_malformed_ = 0;
 };
 
-void writeJson(const std::string& path, const std::vector<CloudOutcome>& outcomes, const OfflineRun& run,
-               double cpu, double first, double last) {
+void writeJson(const std::string& path, const std::vector<CloudOutcome>& outcomes, const OfflineRun& run, double cpu,
+               double first, double last) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   const SlamStats stats = run.slam().stats();
@@ -114,12 +125,14 @@ void writeJson(const std::string& path, const std::vector<CloudOutcome>& outcome
       << ",\n  \"nodes\": " << stats.num_nodes << ",\n  \"submaps\": " << stats.num_submaps
       << ",\n  \"constraints\": " << stats.num_constraints << ",\n  \"loop_closures\": " << stats.num_loop_closures
       << ",\n  \"grid_memory_mb\": " << stats.grid_memory_bytes / 1e6
-      << ",\n  \"columns\": [\"stamp\", \"x\", \"y\", \"yaw\", \"matched\", \"score\", \"localization\"],\n  \"poses\": [";
+      << ",\n  \"columns\": [\"stamp\", \"x\", \"y\", \"yaw\", \"matched\", \"score\", \"localization\", \"cpu_ms\", "
+         "\"grid_memory_mb\"],\n  \"poses\": [";
   for (size_t i = 0; i < outcomes.size(); ++i) {
     const ScanResult& r = outcomes[i].result;
     out << (i ? ",\n    " : "\n    ") << "[" << outcomes[i].stamp << ", " << r.pose.x << ", " << r.pose.y << ", "
         << r.pose.theta << ", " << (r.matched ? 1 : 0) << ", " << r.score << ", "
-        << (r.mode == SlamMode::kLocalization ? 1 : 0) << "]";
+        << (r.mode == SlamMode::kLocalization ? 1 : 0) << ", " << outcomes[i].cpu_ms << ", "
+        << outcomes[i].grid_memory_mb << "]";
   }
   out << "\n  ]\n}\n";
 }
@@ -142,6 +155,7 @@ int runOffline(const OfflineSettings& settings, const SlamOptions& options, cons
   for (const rosbag::MessageInstance& m : clouds) {
     const auto cloud = m.instantiate<sensor_msgs::PointCloud2>();
     if (!cloud) continue;
+    if (settings.end_time > 0.0 && cloud->header.stamp.toSec() > settings.end_time) break;
     CloudOutcome outcome;
     if (!run.add(*cloud, tf, &outcome, &cpu)) continue;
     if (first < 0.0) first = outcome.stamp;
@@ -154,6 +168,13 @@ int runOffline(const OfflineSettings& settings, const SlamOptions& options, cons
     return 2;
   }
   writeJson(settings.output, outcomes, run, cpu, first, last);
+  if (!settings.map_output.empty()) {
+    std::string error;
+    if (!saveMap(run.slam().buildMap(), settings.map_output, &error)) {
+      ROS_FATAL("slam_offline: cannot save the map to %s: %s", settings.map_output.c_str(), error.c_str());
+      return 2;
+    }
+  }
   ROS_INFO("slam_offline: %zu clouds over %.1f s of bag in %.2f s of CPU (%.1fx real time) -> %s", outcomes.size(),
            last - first, cpu, cpu > 0 ? (last - first) / cpu : 0.0, settings.output.c_str());
   return 0;
@@ -174,6 +195,8 @@ int main(int argc, char** argv) {
     settings.bag = carolo_params::read<std::string>(pnh, "bag", "");
     settings.output = carolo_params::read<std::string>(pnh, "output", "");
     settings.cloud_topic = carolo_params::read<std::string>(pnh, "cloud_topic", "/RoadPointCloud2");
+    settings.map_output = carolo_params::read<std::string>(pnh, "map_output", "");
+    settings.end_time = carolo_params::readInRange(pnh, "end_time", 0.0, 0.0, 1e9);
     if (settings.bag.empty() || settings.output.empty()) {
       throw carolo_params::ParameterError("parameters '" + pnh.resolveName("bag") + "' and '" +
                                           pnh.resolveName("output") + "' must name the input bag and the output JSON");
