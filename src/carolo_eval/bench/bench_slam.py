@@ -18,7 +18,7 @@ import numpy as np
 import rosbag
 import rospkg
 from carolo_course.track import load_scenario
-from carolo_eval.map_eval import marking_quality, occupied_cells, to_world
+from carolo_eval.map_eval import marking_quality, occupied_cells
 from carolo_eval.metrics import ScenarioEvaluator
 from carolo_eval.trajectory import absolute_trajectory_error
 from carolo_testing.bench_util import machine, write_result
@@ -83,8 +83,8 @@ def main() -> int:
     track = load_scenario(SCENARIO).track
     two_poses = np.asarray(two["poses"])
     two_ate = absolute_trajectory_error(two_poses[:, 0], two_poses[:, 1:3], truth[:, 0], truth[:, 1:])
-    markings = marking_quality(track, to_world(occupied_cells(full_map), ate.alignment))
-    markings_lap2 = marking_quality(track, to_world(occupied_cells(two_map), two_ate.alignment))
+    markings = marking_quality(track, ate.alignment.apply(occupied_cells(full_map)))
+    markings_lap2 = marking_quality(track, two_ate.alignment.apply(occupied_cells(two_map)))
     cpu = per_lap(poses, ends, 7)
     memory = [float(poses[poses[:, 0] <= e, 8][-1]) for e in ends]
     n_laps = len(ends)

@@ -15,8 +15,6 @@ import yaml
 from carolo_course.track import Track
 from scipy.spatial import cKDTree
 
-from carolo_eval.trajectory import Alignment
-
 MARKING_BAND = 0.15   # m: occupied cells farther than this from every marking are not marking cells
 COVER_RADIUS = 0.05   # m
 SAMPLE_STEP = 0.05    # m
@@ -101,7 +99,3 @@ def marking_coverage(track: Track, cells_world: np.ndarray) -> float:
         return 0.0
     distance, _ = cKDTree(cells_world).query(points, distance_upper_bound=COVER_RADIUS + 1e-9)
     return float(np.mean(np.isfinite(distance)))
-
-
-def to_world(cells_map: np.ndarray, map_to_world: Alignment) -> np.ndarray:
-    return map_to_world.apply(cells_map) if len(cells_map) else cells_map

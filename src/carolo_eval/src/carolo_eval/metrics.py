@@ -320,11 +320,15 @@ class ScenarioEvaluator:
         d = math.remainder(u - ob.s, self.tr.length)
         return d, math.floor((u - d - self.u0) / self.tr.length + 1e-9) + 1
 
+    def _in_zone(self, d: float, ob: Obstacle) -> bool:
+        """Whether the signed distance d from the obstacle's centre lies in its zone."""
+        return -(ob.length / 2 + self.p.zone_before) <= d <= ob.length / 2 + self.p.merge_limit
+
     def _zone(self, u: float) -> tuple[int, int] | None:
         for i in self.blocking:
             ob = self.sc.obstacles[i]
             d, lap = self._obstacle_d(u, ob)
-            if -(ob.length / 2 + self.p.zone_before) <= d <= ob.length / 2 + self.p.merge_limit:
+            if self._in_zone(d, ob):
                 return i, lap
         return None
 
@@ -396,6 +400,7 @@ class ScenarioEvaluator:
             encounters = [e for e in encounters if e.lap <= self.laps_target]
         avoid = [self._avoidance(e, contacts) for e in encounters]
         errors = self._trajectory_errors()
+        methods = self._goal_methods_by_lap()
         right = [a for a in avoid if a["lane"] == "right" and "merge_distance_m" in a]
         merges = [a["merge_distance_m"] for a in right if a["merge_distance_m"] is not None]
         departures = [e for e in self.lane_episodes if e.zone is None]
@@ -446,10 +451,10 @@ class ScenarioEvaluator:
             "controller_rate_misses": misses,
             "controller_rate_misses_source": miss_source,
             "rate_miss_warnings": len(self.rate_miss_logs),
-            "laps": self._lap_results(departures, errors),
+            "laps": self._lap_results(departures, errors, methods),
             **{f"{source}_ate_rms_m": _r(e.rms, 4) if e else None for source, e in errors.items()},
             **{f"{source}_ate_max_m": _r(e.max, 4) if e else None for source, e in errors.items()},
-            "map_goal_fraction": _r(self._map_goal_fraction(), 4),
+            "map_goal_fraction": _r(_map_goal_fraction(methods), 4),
             **self._free_drive(departures),
             **self._obstacle_score(avoid),
             "params": asdict(self.p),
@@ -496,10 +501,9 @@ class ScenarioEvaluator:
             out[source] = absolute_trajectory_error(est[:, 0], est[:, 1:], truth_t, truth_xy)
         return out
 
-    def _lap_results(self, departures: list[Episode], errors: dict) -> list[dict]:
+    def _lap_results(self, departures: list[Episode], errors: dict, methods: dict[int, list[bool]]) -> list[dict]:
         ends = [*self.lap_ends, self.t_last] if self.started else []
         laps = []
-        methods = self._goal_methods_by_lap()
         for i, acc in enumerate(self.lap_acc[: len(ends)]):
             complete = i < len(self.lap_ends)
             duration = ends[i] - acc.t_start
@@ -522,11 +526,7 @@ class ScenarioEvaluator:
         return laps
 
     def _obstacle_free(self, u: float) -> bool:
-        for ob in self.sc.obstacles:
-            d, _ = self._obstacle_d(u, ob)
-            if -(ob.length / 2 + self.p.zone_before) <= d <= ob.length / 2 + self.p.merge_limit:
-                return False
-        return True
+        return not any(self._in_zone(self._obstacle_d(u, ob)[0], ob) for ob in self.sc.obstacles)
 
     def _goal_methods_by_lap(self) -> dict[int, list[bool]]:
         """Per lap, for every goal sent away from obstacles: was it a map goal."""
@@ -542,9 +542,12 @@ class ScenarioEvaluator:
                 out.setdefault(int(lap), []).append(method == "map")
         return out
 
-    def _map_goal_fraction(self) -> float | None:
-        later = [m for lap, ms in self._goal_methods_by_lap().items() if lap >= 2 for m in ms]
-        return sum(later) / len(later) if later else None
+
+
+def _map_goal_fraction(methods: dict[int, list[bool]]) -> float | None:
+    """The share of map goals from lap 2 on (lap 1 maps)."""
+    later = [m for lap, ms in methods.items() if lap >= 2 for m in ms]
+    return sum(later) / len(later) if later else None
 
 
 def _r(v: float | None, digits: int = 3) -> float | None:
