@@ -39,6 +39,7 @@ class SimulatorTest(unittest.TestCase):
         cls.lock = threading.Lock()
         cls.stamps: dict[str, list[float]] = defaultdict(list)
         cls.truth: Odometry | None = None
+        cls.truth_speeds: list[tuple[float, float]] = []   # (stamp, forward speed)
         cls.tf_publishers: dict[str, set[str]] = defaultdict(set)
         cls.warnings: list[str] = []
         cls.clock: list[float] = []
@@ -73,6 +74,7 @@ class SimulatorTest(unittest.TestCase):
         with cls.lock:
             cls.truth = msg
             cls.stamps["ground_truth/odom"].append(msg.header.stamp.to_sec())
+            cls.truth_speeds.append((msg.header.stamp.to_sec(), msg.twist.twist.linear.x))
 
     @classmethod
     def _on_tf(cls, msg: TFMessage) -> None:
@@ -145,15 +147,31 @@ class SimulatorTest(unittest.TestCase):
             for child, pubs in self.tf_publishers.items():
                 self.assertEqual(len(pubs), 1, f"{child} published by {pubs}")
 
+    def held_duration(self, since: float, v: float) -> float:
+        """How long the simulator held the command v, from the truth: the time between the speed
+        crossing v/2 up and down (linearly interpolated; the ramps are equal, so the distance driven is
+        v times this). Measured on the simulator's clock, not from when this test published: a command
+        reaching the simulator some milliseconds late must not count (it failed a run at 2x)."""
+        with self.lock:
+            samples = [(t, u) for t, u in self.truth_speeds if t >= since]
+        half = v / 2
+        crossings = []
+        for (t0, u0), (t1, u1) in zip(samples, samples[1:], strict=False):
+            if (u0 < half) != (u1 < half):
+                crossings.append(t0 + (half - u0) / (u1 - u0) * (t1 - t0))
+        self.assertEqual(len(crossings), 2, f"speed crossed {half} m/s {len(crossings)} times")
+        return crossings[1] - crossings[0]
+
     def test_c_commanded_straight_metre(self) -> None:
         self.wait_stopped(5.0)
-        x0, y0, _ = self.position()
+        x0, y0, t0 = self.position()
         t_start = self.drive_for(0.5, 2.0)
         self.cmd.publish(Twist())
-        commanded = 0.5 * (rospy.get_time() - t_start)  # about 1 m; the ramps cancel out
+        published = 0.5 * (rospy.get_time() - t_start)  # about 1 m
         self.wait_stopped(5.0)
         x1, y1, _ = self.position()
-        self.assertAlmostEqual(commanded, 1.0, delta=0.05)
+        commanded = 0.5 * self.held_duration(t0, 0.5)
+        self.assertAlmostEqual(published, 1.0, delta=0.05)
         self.assertAlmostEqual(math.hypot(x1 - x0, y1 - y0), commanded, delta=0.02 * commanded)
 
     def test_d_cmd_timeout_brakes_to_a_stop(self) -> None:
