@@ -323,3 +323,50 @@ def test_yaw_innovation_wraps_around_pi() -> None:
     f.enqueue(yaw_meas(0.01, -math.pi + 0.05, var=1e-6))
     f.update(0.01)
     assert abs(wrap_angle(f.ekf.state[YAW] - (-math.pi + 0.05))) < 1e-3
+
+
+def test_stamp_gap_is_reported_once_with_its_length() -> None:
+    """A source at 50 Hz that skips 0.5 s: one gap of that length; its usual jitter is no gap."""
+    f = make_filter(sensor_timeout=0.1)
+    rng = np.random.default_rng(3)
+    nominal = [0.02 * k for k in range(50)] + [1.5 + 0.02 * k for k in range(50)]
+    stamps = [t + rng.uniform(0.0, 0.006) for t in nominal]
+    gaps = []
+    for t in stamps:
+        f.enqueue(twist(t, 0.5, 0.0))
+        gaps += f.update(t).stamp_gaps
+    assert len(gaps) == 1
+    source, length = gaps[0]
+    assert source == "odom0 twist" and length == pytest.approx(stamps[50] - stamps[49], abs=1e-9)
+
+
+def test_slow_source_is_no_gap() -> None:
+    """A 5 Hz source: 0.2 s apart is its period (beyond sensor_timeout, yet not a gap)."""
+    f = make_filter(sensor_timeout=0.1)
+    gaps = []
+    for k in range(30):
+        f.enqueue(twist(0.2 * k, 0.5, 0.0))
+        gaps += f.update(0.2 * k).stamp_gaps
+    assert gaps == []
+
+
+def test_stale_control_time_is_the_span_predicted_past_the_timeout() -> None:
+    """Commands stop at 1 s while the wheels keep reporting 0.5 m/s: the moving robot is predicted on a
+    stale command from 1 s + control_timeout on, i.e. for the analytic (2 - 1.3) s."""
+    control = ControlParams(
+        enabled=np.array([False, False, False, True, False, True, False, False]),
+        timeout=0.3,
+        acceleration_limits=np.full(STATE_SIZE, 0.5),
+        deceleration_limits=np.full(STATE_SIZE, 0.5),
+        acceleration_gains=np.full(STATE_SIZE, 1.0),
+        deceleration_gains=np.full(STATE_SIZE, 1.0),
+    )
+    f = make_filter(use_control=True, control=control)
+    stale = 0.0
+    for k in range(201):
+        t = 0.01 * k
+        if t <= 1.0:
+            f.set_control(t, (0.5, 0.0, 0.0))
+        f.enqueue(twist(t, 0.5, 0.0))
+        stale += f.update(t).stale_control_seconds
+    assert stale == pytest.approx(2.0 - 1.3, abs=0.011)

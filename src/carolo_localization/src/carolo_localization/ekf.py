@@ -48,6 +48,11 @@ CONTROL_TO_STATE = {0: VX, 1: VY, 5: VYAW}
 
 # A timeout forecast is integrated in steps of this length [s], at most FORECAST_MAX_STEPS of them.
 FORECAST_STEP = 0.02
+# A source's stamps further apart than this many of its usual periods (a running mean) count as a gap.
+GAP_PERIODS = 5.0
+PERIOD_SMOOTHING = 0.05
+# |vx| [m/s] above which a robot predicted on a timed-out command counts as moving.
+MOVING_SPEED = 0.05
 FORECAST_MAX_STEPS = 50
 
 # robot_localization clamps tiny measurement variances so S stays invertible.
@@ -226,6 +231,12 @@ class CycleReport:
     rejections: list[Rejection] = field(default_factory=list)
     rewound: bool = False
     predicted_without_measurement: bool = False
+    # (source, seconds) where a source's consecutive stamps lie further apart than sensor_timeout:
+    # messages lost before the filter (a subscriber queue overflowing under load, a dropped link).
+    stamp_gaps: list[tuple[str, float]] = field(default_factory=list)
+    # Filter time [s] spent predicting a moving robot with a command older than control_timeout
+    # (robot_localization then predicts a stop; if the base still drives, the estimate falls behind).
+    stale_control_seconds: float = 0.0
 
 
 class LocalizationFilter:
@@ -249,6 +260,9 @@ class LocalizationFilter:
         self._snapshots: list[tuple[float, np.ndarray, np.ndarray]] = []
         self._control_stamps: list[float] = []
         self._controls: list[np.ndarray] = []
+        self._stamp_gaps: list[tuple[str, float]] = []
+        self._period_by_source: dict[str, float] = {}
+        self._stale_control_seconds = 0.0
 
     # -- inputs -------------------------------------------------------------------------------
     def enqueue(self, m: Measurement, arrival: float | None = None) -> Rejection | None:
@@ -261,10 +275,20 @@ class LocalizationFilter:
                 m.stamp,
                 f"stamp {m.stamp:.4f} is not newer than the previous {m.source} message ({previous:.4f})",
             )
+        if previous is not None:
+            self._note_interval(m.source, m.stamp - previous)
         self._last_stamp_by_source[m.source] = m.stamp
         self._queue.append((m.stamp, self._sequence, m))
         self._sequence += 1
         return None
+
+    def _note_interval(self, source: str, interval: float) -> None:
+        """Track the source's usual period; an interval far beyond it (and beyond sensor_timeout) is a gap."""
+        period = self._period_by_source.get(source)
+        if period is not None and interval > max(GAP_PERIODS * period, self.params.sensor_timeout):
+            self._stamp_gaps.append((source, interval))
+            return  # a gap does not count towards the usual period
+        self._period_by_source[source] = interval if period is None else period + PERIOD_SMOOTHING * (interval - period)
 
     def set_control(self, stamp: float, command: Sequence[float]) -> None:
         """A velocity command (vx, vy, vyaw) valid from `stamp` on."""
@@ -281,7 +305,8 @@ class LocalizationFilter:
     # -- filter cycle -------------------------------------------------------------------------
     def update(self, now: float) -> CycleReport:
         """Fuse everything queued (oldest first); if nothing arrived for sensor_timeout, forecast to `now`."""
-        report = CycleReport()
+        report = CycleReport(stamp_gaps=self._stamp_gaps)
+        self._stamp_gaps = []
         pending = sorted(self._queue, key=lambda e: (e[0], e[1]))
         self._queue.clear()
         if pending and self.initialized and pending[0][0] < self.time:
@@ -295,19 +320,20 @@ class LocalizationFilter:
             self._forecast(now)
             report.predicted_without_measurement = True
         self._prune()
+        report.stale_control_seconds, self._stale_control_seconds = self._stale_control_seconds, 0.0
         return report
 
     def _forecast(self, t: float) -> None:
         """Output predicted to t; the filter itself stays at its last measurement so that data merely
         delayed in transport is still fused in order (robot_localization commits this prediction)."""
-        saved = (self.time, self.ekf.state.copy(), self.ekf.covariance.copy())
+        saved = (self.time, self.ekf.state.copy(), self.ekf.covariance.copy(), self._stale_control_seconds)
         # Steps so the control term re-evaluates the command along the way; at most 50 per forecast.
         steps = max(1, min(FORECAST_MAX_STEPS, math.ceil((t - self.time) / FORECAST_STEP)))
         start = self.time
         for k in range(1, steps + 1):
             self._predict_to(start + (t - start) * k / steps)
         self.output_time, self.output_state, self.output_covariance = t, self.ekf.state, self.ekf.covariance
-        self.time, self.ekf.state, self.ekf.covariance = saved
+        self.time, self.ekf.state, self.ekf.covariance, self._stale_control_seconds = saved
 
     def _handle_late(
         self, pending: list[tuple[float, int, Measurement]], report: CycleReport
@@ -387,6 +413,8 @@ class LocalizationFilter:
             return
         if self.params.use_control:
             accel = self._control_acceleration(t)
+            if self._command_stale(t) and abs(self.ekf.state[VX]) > MOVING_SPEED:
+                self._stale_control_seconds += dt
             self.ekf.predict(dt, accel, self.params.control.enabled)
         else:
             self.ekf.predict(dt)
@@ -398,6 +426,11 @@ class LocalizationFilter:
         if i < 0 or t - self._control_stamps[i] >= self.params.control.timeout:
             return np.zeros(STATE_SIZE)
         return self._controls[i]
+
+    def _command_stale(self, t: float) -> bool:
+        """Commands were given, but the latest at or before t is older than control_timeout."""
+        i = bisect.bisect_right(self._control_stamps, t) - 1
+        return i >= 0 and t - self._control_stamps[i] >= self.params.control.timeout
 
     def _control_acceleration(self, t: float) -> np.ndarray:
         c = self.params.control
