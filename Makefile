@@ -30,12 +30,13 @@ test: build
 bench: build
 	@bash tools/run.sh python tools/bench.py
 
-# the speed sweep (issue 14): one lap per max speed and random course, table + bench-results/speed_sweep.json
+# the speed sweep (issue 14): SWEEP_LAPS laps per max speed and random course, table + bench-results/speed_sweep.json
 SPEEDS ?= 0.7 0.9 1.1 1.2
 SEEDS ?= 1-10
+SWEEP_LAPS ?= 2
 OBSTACLES ?= right
 sweep: build
-	@bash tools/run.sh rosrun carolo_eval speed_sweep --speeds $(SPEEDS) --seeds $(SEEDS) --obstacles $(OBSTACLES)
+	@bash tools/run.sh rosrun carolo_eval speed_sweep --speeds $(SPEEDS) --seeds $(SEEDS) --obstacles $(OBSTACLES) --laps $(SWEEP_LAPS)
 
 lint: bootstrap
 	@bash tools/run.sh ruff check src tests tools

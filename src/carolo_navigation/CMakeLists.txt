@@ -26,7 +26,8 @@ add_dependencies(move_base ${catkin_EXPORTED_TARGETS})
 # catkin's order).
 add_executable(planner_benchmark bench/planner_benchmark.cpp)
 target_compile_definitions(planner_benchmark
-  PRIVATE CAROLO_NAVIGATION_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../carolo_bringup/config/navigation.yaml")
+  PRIVATE CAROLO_NAVIGATION_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../carolo_bringup/config/navigation.yaml"
+  CAROLO_ROBOT_YAML="${CMAKE_CURRENT_SOURCE_DIR}/../carolo_description/config/arlobot.yaml")
 if(TARGET carolo_global_planner_core AND TARGET carolo_teb_planner_core AND TARGET carolo_teb_planner_yaml)
   target_link_libraries(planner_benchmark carolo_global_planner_core carolo_teb_planner_core carolo_teb_planner_yaml)
 else()

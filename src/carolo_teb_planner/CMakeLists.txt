@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CATKIN_DEPS carolo_nav_core carolo_costmap carolo_params roscpp geometry_msgs nav_msgs tf2 tf2_ros
+set(CATKIN_DEPS carolo_nav_core carolo_costmap carolo_params roscpp geometry_msgs nav_msgs std_msgs tf2 tf2_ros
   tf2_geometry_msgs)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 # Debian's pluginlib is the ament-built one: a CMake target, not a catkin component.
@@ -29,6 +29,7 @@ add_library(carolo_teb_planner_core
   src/band_optimizer.cpp
   src/obstacles.cpp
   src/feasibility.cpp
+  src/speed_profile.cpp
   src/teb_planner.cpp)
 target_link_libraries(carolo_teb_planner_core Ceres::ceres)
 target_compile_options(carolo_teb_planner_core PRIVATE -Wall -Wextra)
@@ -56,16 +57,24 @@ if(CATKIN_ENABLE_TESTING)
   # test_depend on carolo_bringup: carolo_bringup depends on every node package, this one included,
   # so that would be a cycle in catkin's order.
   set(CAROLO_NAVIGATION_YAML "${CMAKE_CURRENT_SOURCE_DIR}/../carolo_bringup/config/navigation.yaml")
+  set(CAROLO_ROBOT_YAML "${CMAKE_CURRENT_SOURCE_DIR}/../carolo_description/config/arlobot.yaml")
   catkin_add_gtest(test_teb_planner test/test_teb_planner.cpp)
   target_link_libraries(test_teb_planner carolo_teb_planner_core carolo_teb_planner_yaml gtest_main)
-  target_compile_definitions(test_teb_planner PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}")
+  target_compile_definitions(test_teb_planner PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}"
+    CAROLO_ROBOT_YAML="${CAROLO_ROBOT_YAML}")
+  catkin_add_gtest(test_speed_profile test/test_speed_profile.cpp)
+  target_link_libraries(test_speed_profile carolo_teb_planner_core carolo_teb_planner_yaml gtest_main)
+  target_compile_definitions(test_speed_profile PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}"
+    CAROLO_ROBOT_YAML="${CAROLO_ROBOT_YAML}")
   catkin_add_gtest(test_goal_approach test/test_goal_approach.cpp)
   target_link_libraries(test_goal_approach carolo_teb_planner_core carolo_teb_planner_yaml gtest_main)
-  target_compile_definitions(test_goal_approach PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}")
+  target_compile_definitions(test_goal_approach PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}"
+    CAROLO_ROBOT_YAML="${CAROLO_ROBOT_YAML}")
   catkin_add_gtest(test_teb_params test/test_teb_params.cpp)
   # yaml-cpp directly too: the test lists the deployed file's keys itself, independent of YamlParams.
   target_link_libraries(test_teb_params carolo_teb_planner_core carolo_teb_planner_yaml yaml-cpp gtest_main)
-  target_compile_definitions(test_teb_params PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}")
+  target_compile_definitions(test_teb_params PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}"
+    CAROLO_ROBOT_YAML="${CAROLO_ROBOT_YAML}")
 
   # The plugin's initialize on a parameter server: a bad value stops it with the parameter's name.
   find_package(rostest REQUIRED)

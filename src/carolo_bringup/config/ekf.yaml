@@ -41,14 +41,15 @@ imu0_remove_gravitational_acceleration: true
 imu0_pose_rejection_threshold: 10.0
 imu0_twist_rejection_threshold: 10.0
 
-# cmd_vel as control input; the timeout must exceed the controller period, the limits are the
-# local planner's (acc_lim_x 0.5, acc_lim_theta 0.3).
+# cmd_vel as control input; the timeout must exceed the controller period. The limits are the local
+# planner's (navigation.yaml TebLocalPlannerROS acc_lim_x, acc_lim_theta): the commands ramp no faster,
+# so the base follows them no faster (carolo_localization's test_params checks the two files agree).
 use_control: true
 stamped_control: false
 control_config: [true, false, false, false, false, true]
 control_timeout: 0.3
-acceleration_limits: [0.5, 0.0, 0.0, 0.0, 0.0, 0.3]
-deceleration_limits: [0.5, 0.0, 0.0, 0.0, 0.0, 0.3]
+acceleration_limits: [0.5, 0.0, 0.0, 0.0, 0.0, 1.5]
+deceleration_limits: [0.5, 0.0, 0.0, 0.0, 0.0, 1.5]
 acceleration_gains: [0.8, 0.0, 0.0, 0.0, 0.0, 0.9]
 deceleration_gains: [1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
 

@@ -54,7 +54,7 @@
   </include>
 
   <node if="$(eval record != '')" pkg="rosbag" type="record" name="record"
-        args="-O $(arg record) /clock /tf /tf_static scan scan_filtered encoder_odom imu/data odometry/filtered cmd_vel roadDetection/road NavPointData points RoadPointCloud2 slam/pose map move_base/GlobalPlanner/plan move_base/TebLocalPlannerROS/local_plan ground_truth/odom ground_truth/contacts"/>
+        args="-O $(arg record) /clock /tf /tf_static scan scan_filtered encoder_odom imu/data odometry/filtered cmd_vel roadDetection/road NavPointData points RoadPointCloud2 slam/pose map move_base/GlobalPlanner/plan move_base/TebLocalPlannerROS/local_plan move_base/TebLocalPlannerROS/speed_limit move_base/goal ground_truth/odom ground_truth/contacts"/>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find carolo_bringup)/rviz/sim_nav.rviz"/>
 </launch>

@@ -15,6 +15,7 @@ from carolo_params import ParameterError
 
 # the deployed configuration (carolo_bringup holds it; a test resource, read by path)
 CONFIG = Path(__file__).resolve().parents[2] / "carolo_bringup" / "config" / "ekf.yaml"
+NAVIGATION = CONFIG.with_name("navigation.yaml")
 
 
 def getter(values: dict):
@@ -35,10 +36,19 @@ def test_shipped_config_is_the_thesis_configuration() -> None:
     f = cfg.filter
     assert f.use_control and f.control.timeout == pytest.approx(0.3)
     assert list(np.flatnonzero(f.control.enabled)) == [VX, VYAW]
-    assert f.control.acceleration_limits[VX] == 0.5 and f.control.acceleration_limits[VYAW] == 0.3
     assert f.process_noise[X, X] == 0.05 and f.process_noise[YAW, YAW] == 0.06
     assert f.process_noise[VY, VY] == 0.025
     assert np.count_nonzero(f.process_noise - np.diag(np.diagonal(f.process_noise))) == 0
+
+
+def test_control_limits_are_the_local_planners() -> None:
+    """The commands come from the TEB, ramped at its acc_lim_x / acc_lim_theta: the control model's
+    acceleration and deceleration limits are those (one value each in navigation.yaml and ekf.yaml)."""
+    teb = yaml.safe_load(NAVIGATION.read_text())["TebLocalPlannerROS"]
+    c = load_config(getter(yaml.safe_load(CONFIG.read_text()))).filter.control
+    for limits in (c.acceleration_limits, c.deceleration_limits):
+        assert (limits[VX], limits[VYAW]) == (teb["acc_lim_x"], teb["acc_lim_theta"]), (
+            f"{CONFIG} acceleration/deceleration_limits differ from {NAVIGATION} TebLocalPlannerROS")
 
 
 def test_defaults_follow_robot_localization() -> None:

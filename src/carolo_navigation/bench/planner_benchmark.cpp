@@ -13,7 +13,7 @@
 
 #include "carolo_global_planner/grid_planner.h"
 #include "carolo_global_planner/read_planner_params.h"
-#include "carolo_teb_planner/read_teb_config.h"
+#include "carolo_teb_planner/deployed_teb_config.h"
 #include "carolo_teb_planner/teb_planner.h"
 #include "carolo_teb_planner/yaml_params.h"
 
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
   double controller_frequency = 0.0, planner_frequency = 0.0;
   try {
     deployed_global = gp::readPlannerParams(tp::YamlParams::load(config_path, "GlobalPlanner"));
-    c = tp::readTebConfig(tp::YamlParams::load(config_path, "TebLocalPlannerROS"));
+    c = tp::readDeployedTebConfig(config_path, CAROLO_ROBOT_YAML);
     // The navigator's rates (its own parameters, with its defaults) set the closed loop's timing.
     const tp::YamlParams navigator = tp::YamlParams::load(config_path, "");
     controller_frequency = navigator.read("controller_frequency", 5.0);

@@ -1,5 +1,6 @@
 #include "carolo_teb_planner/band_optimizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -18,7 +19,7 @@ constexpr int kDenseSolverMaxPoses = 16;
 }  // namespace
 
 void optimizeBand(TimedElasticBand& band, const TebConfig& c, const Velocity& start_vel, const CostGridView* grid,
-                  const std::vector<Pose2D>& via_points, bool stop_at_goal) {
+                  const std::vector<Pose2D>& via_points, bool stop_at_goal, const PathSpeedLimit& speed_limit) {
   double obstacle_weight = c.weight_obstacle;
   for (int outer = 0; outer < c.no_outer_iterations; ++outer) {
     resizeBand(band, c);
@@ -35,12 +36,21 @@ void optimizeBand(TimedElasticBand& band, const TebConfig& c, const Velocity& st
     problem.SetParameterBlockConstant(band.poses.front().data());
     problem.SetParameterBlockConstant(band.poses.back().data());
     const int kin_residuals = c.min_turning_radius > 0.0 ? 3 : 2;
+    double along = 0.0;  // the band's length up to pose i
     for (size_t i = 0; i + 1 < n; ++i) {
       double* p1 = band.poses[i].data();
       double* p2 = band.poses[i + 1].data();
       double* dt = &band.dts[i];
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<VelocityCost, 2, 3, 3, 1>(new VelocityCost{c}), nullptr,
-                               p1, p2, dt);
+      const double length = segmentLength(band.poses[i], band.poses[i + 1]);
+      // The penalty bounds v by max_v - penalty_epsilon: the profile's limit gets that epsilon back (it is
+      // planned at acc_lim_x, so a tighter bound would ask the band to brake harder than acc_lim_x); and at
+      // least twice the epsilon, as a lower bound would push the band backwards.
+      const double max_v =
+          std::max(std::min(c.max_vel_x, speed_limit.minOver(along, along + length) + c.penalty_epsilon),
+                   2.0 * c.penalty_epsilon);
+      along += length;
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<VelocityCost, 2, 3, 3, 1>(new VelocityCost{c, max_v}),
+                               nullptr, p1, p2, dt);
       if (kin_residuals == 3)
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<KinematicsCost, 3, 3, 3>(new KinematicsCost{c}),
                                  nullptr, p1, p2);

@@ -75,6 +75,9 @@ const Check kChecks[] = {
     Range{"acc_lim_theta", &TebConfig::acc_lim_theta, 0.001, 1000.0},
     Range{"min_turning_radius", &TebConfig::min_turning_radius, 0.0, 1000.0},
     Range{"wheelbase", &TebConfig::wheelbase, 0.001, 100.0},
+    Range{"max_lateral_acc", &TebConfig::max_lateral_acc, 0.0, 100.0},
+    Range{"curvature_window", &TebConfig::curvature_window, 0.05, 100.0},
+    Range{"speed_profile_horizon", &TebConfig::speed_profile_horizon, 0.0, 1000.0},
     FootprintCheck{},
     // Goal tolerance
     Range{"xy_goal_tolerance", &TebConfig::xy_goal_tolerance, 0.001, 100.0},

@@ -2,6 +2,7 @@
 #include "carolo_teb_planner/goal_approach.h"
 #include "carolo_teb_planner/read_teb_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <carolo_costmap/costmap_snapshot.h>
 #include <carolo_params/params.h>
 #include <nav_msgs/Path.h>
+#include <std_msgs/Float64.h>
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <tf2_ros/buffer.h>
@@ -78,7 +80,16 @@ void TebLocalPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, carol
   ros::NodeHandle nh("~/" + name);
   // A bad value throws carolo_params::ParameterError out of initialize: the navigator stops at
   // start-up rather than drive with a configuration nobody wrote.
-  const TebConfig config = readTebConfig(nh);
+  TebConfig config = readTebConfig(nh);
+  // robot_drive: the robot config's drive section on the parameter server (carolo_description loads it
+  // at /robot); its limits bound the planner's and fill the ones left unset
+  const std::string drive_ns = carolo_params::read<std::string>(nh, "robot_drive", "");
+  if (!drive_ns.empty()) {
+    if (!ros::NodeHandle(drive_ns).hasParam("max_linear_velocity"))
+      throw carolo_params::ParameterError("parameter '" + nh.resolveName("robot_drive") + "' = '" + drive_ns +
+                                          "': no robot config there (max_linear_velocity unset)");
+    applyDriveLimits(config, RosParams(nh), readDriveLimits(RosParams(ros::NodeHandle(drive_ns))));
+  }
   // The navigator's controller period, for the acceleration limits of the command.
   const double controller_frequency =
       carolo_params::readInRange(ros::NodeHandle("~"), "controller_frequency", 5.0, 0.1, 1000.0);
@@ -87,6 +98,7 @@ void TebLocalPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, carol
   planner_ = std::make_unique<TebPlanner>(config);
   odom_sub_ = ros::NodeHandle().subscribe(odom_topic, 5, &TebLocalPlannerROS::odomCallback, this);
   local_plan_pub_ = nh.advertise<nav_msgs::Path>("local_plan", 1);
+  speed_limit_pub_ = nh.advertise<std_msgs::Float64>("speed_limit", 1);
   ROS_INFO("%s: max_vel_x %.2f, max_vel_theta %.2f, acc_lim_x %.2f, lookahead %.2f m, odom from %s",
            nh.getNamespace().c_str(), config.max_vel_x, config.max_vel_theta, config.acc_lim_x,
            config.max_global_plan_lookahead_dist, odom_sub_.getTopic().c_str());
@@ -199,6 +211,9 @@ bool TebLocalPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel) 
   req.grid = &view;
   const PlanResult result = planner_->plan(req);
   publishLocalPlan(costmap_ros_->getGlobalFrameID());
+  std_msgs::Float64 limit;
+  limit.data = std::min(c.max_vel_x, planner_->speedLimit().at(0.0));
+  speed_limit_pub_.publish(limit);
   if (!result.ok) {
     ROS_WARN_THROTTLE(1.0, "%s: no feasible band: %s", name_.c_str(), result.message.c_str());
     last_cmd_ = result.cmd;

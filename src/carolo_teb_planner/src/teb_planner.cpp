@@ -58,7 +58,48 @@ double TebPlanner::clearance(const CostGridView& grid, const Pose2D& pose) const
 }
 
 void TebPlanner::optimize(const PlanRequest& request, const std::vector<Pose2D>& via_points, bool stop_at_goal) {
-  optimizeBand(band_, config_, request.robot_vel, request.grid, via_points, stop_at_goal);
+  optimizeBand(band_, config_, request.robot_vel, request.grid, via_points, stop_at_goal, speed_limit_);
+}
+
+PathSpeedLimit TebPlanner::speedLimitFor(const PlanRequest& request) const {
+  const TebConfig& c = config_;
+  PathSpeedLimit limit;
+  if (c.speed_profile_horizon <= 0.0 || request.plan.empty()) return limit;
+  // The plan from half a curvature window behind its pose closest to the robot (the curvature where the
+  // robot is needs the path on both sides) to speed_profile_horizon ahead; distances count from the closest
+  // pose, where the band starts. The robot itself is no pose of the path: its offset would read as a kink.
+  const std::vector<Pose2D>& plan = request.plan;
+  size_t closest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < plan.size(); ++i) {
+    const double d = std::hypot(plan[i].x - request.robot.x, plan[i].y - request.robot.y);
+    if (d < best) {
+      best = d;
+      closest = i;
+    }
+  }
+  size_t first = closest;
+  for (double behind = 0.0; first > 0 && behind < 0.5 * c.curvature_window; --first)
+    behind += std::hypot(plan[first].x - plan[first - 1].x, plan[first].y - plan[first - 1].y);
+  std::vector<Pose2D> ahead(plan.begin() + first, plan.begin() + closest + 1);
+  double along = 0.0;
+  for (size_t i = closest + 1; i < plan.size() && along <= c.speed_profile_horizon; ++i) {
+    along += std::hypot(plan[i].x - plan[i - 1].x, plan[i].y - plan[i - 1].y);
+    ahead.push_back(plan[i]);
+  }
+  const bool ends_at_goal = request.plan_ends_at_goal && !c.free_goal_vel &&
+                            std::hypot(ahead.back().x - plan.back().x, ahead.back().y - plan.back().y) < 1e-9;
+  SpeedLimits limits;
+  limits.max_vel = c.max_vel_x;
+  limits.max_vel_theta = c.max_vel_theta;
+  limits.max_lateral_acc = c.max_lateral_acc;
+  limits.deceleration = c.acc_lim_x;
+  limits.curvature_window = c.curvature_window;
+  limit.arc = arcLengths(ahead);
+  const double at_robot = limit.arc[closest - first];
+  for (double& s : limit.arc) s -= at_robot;
+  limit.v = speedProfile(ahead, limits, ends_at_goal);
+  return limit;
 }
 
 BandIssue TebPlanner::check(const TimedElasticBand& band, const Velocity& start_vel, bool stop_at_goal,
@@ -75,7 +116,7 @@ Velocity TebPlanner::command(const PlanRequest& request) const {
     cmd.omega = wrapAngle(band_.poses[1][2] - band_.poses[0][2]) / dt;
   }
   const double T = request.control_period;
-  cmd.v = std::clamp(cmd.v, -c.max_vel_x_backwards, c.max_vel_x);
+  cmd.v = std::clamp(cmd.v, -c.max_vel_x_backwards, std::min(c.max_vel_x, speed_limit_.at(0.0)));
   cmd.v = std::clamp(cmd.v, request.robot_vel.v - c.acc_lim_x * T, request.robot_vel.v + c.acc_lim_x * T);
   cmd.omega = std::clamp(cmd.omega, -c.max_vel_theta, c.max_vel_theta);
   cmd.omega = std::clamp(cmd.omega, request.robot_vel.omega - c.acc_lim_theta * T,
@@ -133,6 +174,7 @@ PlanResult TebPlanner::plan(const PlanRequest& request) {
     const Pose2D& g = request.plan.back();
     return request.plan_ends_at_goal && std::hypot(g.x - robot.x, g.y - robot.y) <= config_.xy_goal_tolerance;
   }();
+  speed_limit_ = speedLimitFor(request);
   BandIssue issue = BandIssue::kNone;
   std::string detail;
   for (int attempt = 1; attempt <= 3; ++attempt) {

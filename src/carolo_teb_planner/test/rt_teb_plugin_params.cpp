@@ -64,6 +64,26 @@ TEST(TebPluginParams, MalformedVerticesStopInitialize) {
       << message;
 }
 
+TEST(TebPluginParams, RobotDriveFillsUnsetLimitsAndKeepsSetOnes) {
+  TebLocalPlannerROS planner;
+  planner.initialize("drive_fills", nullptr, nullptr);
+  EXPECT_DOUBLE_EQ(planner.config().max_vel_x, 1.2);      // the drive's max_linear_velocity
+  EXPECT_DOUBLE_EQ(planner.config().acc_lim_x, 1.0);      // the drive's max_linear_acceleration
+  EXPECT_DOUBLE_EQ(planner.config().max_vel_theta, 1.0);  // set below the drive's 3.0: kept
+}
+
+TEST(TebPluginParams, LimitAboveTheRobotsDriveStopsInitialize) {
+  const std::string message = initializeError("drive_exceeded");
+  EXPECT_NE(message.find("'/test_teb_plugin_params/drive_exceeded/max_vel_x' = 1.5"), std::string::npos) << message;
+  EXPECT_NE(message.find("max_linear_velocity 1.2"), std::string::npos) << message;
+}
+
+TEST(TebPluginParams, MissingRobotConfigStopsInitialize) {
+  const std::string message = initializeError("drive_missing");
+  EXPECT_NE(message.find("'/test_teb_plugin_params/drive_missing/robot_drive' = '/nowhere/drive'"), std::string::npos)
+      << message;
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_teb_plugin_params");

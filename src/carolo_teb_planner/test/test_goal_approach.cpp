@@ -4,20 +4,19 @@
 
 #include <cmath>
 
+#include "carolo_teb_planner/deployed_teb_config.h"
 #include "carolo_teb_planner/goal_approach.h"
-#include "carolo_teb_planner/read_teb_config.h"
 #include "carolo_teb_planner/yaml_params.h"
 
-using carolo_teb_planner::readTebConfig;
+using carolo_teb_planner::readDeployedTebConfig;
 using carolo_teb_planner::TebConfig;
 using carolo_teb_planner::turnOnTheSpot;
 using carolo_teb_planner::Velocity;
-using carolo_teb_planner::YamlParams;
 
 namespace {
 // The deployed configuration (carolo_bringup/config/navigation.yaml, path from CMake).
 TebConfig config() {
-  return readTebConfig(YamlParams::load(CAROLO_NAVIGATION_YAML, "TebLocalPlannerROS"));
+  return readDeployedTebConfig(CAROLO_NAVIGATION_YAML, CAROLO_ROBOT_YAML);
 }
 
 // Integrates the commands until the heading error is within tol and the robot is still.

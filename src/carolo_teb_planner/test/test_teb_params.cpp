@@ -165,7 +165,8 @@ TEST(TebParams, DeployedFileIsValidAndHasNoUnknownKeys) {
   const YamlParams deployed = YamlParams::load(CAROLO_NAVIGATION_YAML, "TebLocalPlannerROS");
   std::set<std::string> read_names;
   const TebConfig c = readTebConfig(RecordingParams(deployed, &read_names));
-  read_names.insert("odom_topic");  // read by the plugin, not the core
+  read_names.insert("odom_topic");   // read by the plugin, not the core
+  read_names.insert("robot_drive");  // the plugin's too (readDriveLimits on that namespace)
   // The file's keys, listed with yaml-cpp itself (nested maps as "a/b", as the readers name them).
   const YAML::Node ns = YAML::LoadFile(CAROLO_NAVIGATION_YAML)["TebLocalPlannerROS"];
   ASSERT_TRUE(ns.IsMap());
@@ -253,4 +254,37 @@ TEST(TebParams, CheckOfACodeBuiltConfigurationNamesThePrefix) {
   c = TebConfig();
   c.acc_lim_x = std::nan("");
   EXPECT_THROW(c.check(), ParameterError);
+}
+
+TEST(TebParams, RobotDriveFillsUnsetLimitsAndRejectsHigherOnes) {
+  const auto message = [](auto&& f) -> std::string {
+    try {
+      f();
+    } catch (const ParameterError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const YamlParams drive = YamlParams::parse(
+      "drive:\n  max_linear_velocity: 1.2\n  max_angular_velocity: 3.0\n  max_linear_acceleration: 1.0\n"
+      "  max_angular_acceleration: 3.0\n",
+      "drive", "robot.yaml");
+  const YamlParams teb = YamlParams::parse("TebLocalPlannerROS:\n  acc_lim_x: 0.5\n", "TebLocalPlannerROS", "nav.yaml");
+  TebConfig c = readTebConfig(teb);
+  carolo_teb_planner::applyDriveLimits(c, teb, carolo_teb_planner::readDriveLimits(drive));
+  EXPECT_DOUBLE_EQ(c.max_vel_x, 1.2);
+  EXPECT_DOUBLE_EQ(c.max_vel_theta, 3.0);
+  EXPECT_DOUBLE_EQ(c.acc_lim_x, 0.5);  // set below the drive's: kept
+  EXPECT_DOUBLE_EQ(c.acc_lim_theta, 3.0);
+  const YamlParams fast =
+      YamlParams::parse("TebLocalPlannerROS:\n  max_vel_x: 2.0\n", "TebLocalPlannerROS", "nav.yaml");
+  TebConfig f = readTebConfig(fast);
+  const std::string m =
+      message([&] { carolo_teb_planner::applyDriveLimits(f, fast, carolo_teb_planner::readDriveLimits(drive)); });
+  EXPECT_NE(m.find("'nav.yaml:TebLocalPlannerROS/max_vel_x' = 2 exceeds the robot's drive/max_linear_velocity 1.2"),
+            std::string::npos)
+      << m;
+  const YamlParams partial = YamlParams::parse("drive:\n  max_linear_velocity: 1.2\n", "drive", "robot.yaml");
+  const std::string missing = message([&] { carolo_teb_planner::readDriveLimits(partial); });
+  EXPECT_NE(missing.find("'robot.yaml:drive/max_angular_velocity' is required"), std::string::npos) << missing;
 }

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "carolo_teb_planner/read_teb_config.h"
+#include "carolo_teb_planner/deployed_teb_config.h"
 #include "carolo_teb_planner/teb_planner.h"
 #include "carolo_teb_planner/yaml_params.h"
 
@@ -147,7 +147,7 @@ void expectCommandsWithinLimits(const DriveRun& run, const TebConfig& c, double 
 // The deployed configuration: carolo_bringup/config/navigation.yaml's TebLocalPlannerROS (path from
 // CMake). Tests change values by name where they need another robot or scenario.
 TebConfig deployedConfig() {
-  return readTebConfig(YamlParams::load(CAROLO_NAVIGATION_YAML, "TebLocalPlannerROS"));
+  return readDeployedTebConfig(CAROLO_NAVIGATION_YAML, CAROLO_ROBOT_YAML);
 }
 
 }  // namespace

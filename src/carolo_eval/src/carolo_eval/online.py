@@ -15,7 +15,7 @@ from move_base_msgs.msg import MoveBaseActionGoal, MoveBaseActionResult
 from nav_msgs.msg import Odometry
 from nav_msgs.msg import Path as PathMsg
 from rosgraph_msgs.msg import Log
-from std_msgs.msg import String, UInt32
+from std_msgs.msg import Float64, String, UInt32
 
 from carolo_eval.feed import CONTACTS, EKF_ODOM, GOAL_METHOD, MISS_COUNTER, ROAD, ROSOUT, SLAM_POSE, STATS, TRUTH, feed
 from carolo_eval.metrics import ScenarioEvaluator
@@ -28,7 +28,8 @@ METRIC_TYPES = {TRUTH: Odometry, CONTACTS: Contacts, ROAD: Road, STATS: String, 
 CONTEXT_TYPES = {"/move_base/goal": MoveBaseActionGoal,
                  "/move_base/result": MoveBaseActionResult, "/move_base/cancel": GoalID,
                  "/posefinder/goal": PoseStamped, "/cmd_vel": Twist,
-                 "/move_base/GlobalPlanner/plan": PathMsg, "/move_base/TebLocalPlannerROS/local_plan": PathMsg}
+                 "/move_base/GlobalPlanner/plan": PathMsg, "/move_base/TebLocalPlannerROS/local_plan": PathMsg,
+                 "/move_base/TebLocalPlannerROS/speed_limit": Float64}
 
 
 class OnlineEvaluator:

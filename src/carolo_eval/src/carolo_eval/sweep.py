@@ -1,8 +1,10 @@
-"""The speed sweep (issue 14): for each maximum speed, one lap on each of a set of random courses, and a
+"""The speed sweep (issue 14): for each maximum speed, `--laps` laps on each of a set of random courses, and a
 table of what the robot achieves (lap time, free-drive score, departures, collisions, worst merge), so a
 team sees where its robot's safe limit lies. The summary is free of ROS; `run` drives run_scenario.
 
-    rosrun carolo_eval speed_sweep --speeds 0.7 0.9 1.1 1.2 --seeds 1-10 [--obstacles right] [--rtf 1]
+    rosrun carolo_eval speed_sweep --speeds 0.7 0.9 1.1 1.2 --seeds 1-10 [--obstacles right] [--laps 2] [--rtf 1]
+
+The free-drive score counts the first 120 s: a shorter run scores only the distance it drove.
 """
 from __future__ import annotations
 
@@ -50,7 +52,7 @@ def summarise(speed: float, runs: list[dict]) -> dict:
     completed; its figures are left out of the means)."""
     done = [m for m in runs if m.get("status") == "completed"]
     merges = [m["max_merge_distance_m"] for m in done if m.get("max_merge_distance_m") is not None]
-    lap_times = [m["lap_times_s"][0] for m in done if m.get("lap_times_s")]
+    lap_times = [t for m in done for t in m.get("lap_times_s", [])]
     scores = [m["free_drive_score_m"] for m in done if m.get("free_drive_score_m") is not None]
     return {
         "max_vel_x": speed,
@@ -81,15 +83,16 @@ def markdown_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def run_one(course: Course, speed: float, rtf: float, out: Path) -> dict:
-    """Generate the course, run one lap at `speed`; the metrics (status 'failed' if run_scenario could
+def run_one(course: Course, speed: float, rtf: float, out: Path, laps: int = 1) -> dict:
+    """Generate the course, run `laps` laps at `speed`; the metrics (status 'failed' if run_scenario could
     not start)."""
     course_dir = out / f"seed{course.seed}_{course.obstacles}"
     subprocess.run(["rosrun", "carolo_course", "random_scenario", *course.generator_args(), "--out", str(course_dir)],
                    check=True, capture_output=True, text=True)
     run_dir = out / f"v{speed}_seed{course.seed}_{course.obstacles}"
-    proc = subprocess.run(["rosrun", "carolo_eval", "run_scenario", str(course_dir / "scenario.yaml"), "--laps", "1",
-                           "--rtf", str(rtf), "--out", str(run_dir), "--no-bag", "--arg", f"max_vel_x:={speed}"],
+    proc = subprocess.run(["rosrun", "carolo_eval", "run_scenario", str(course_dir / "scenario.yaml"),
+                           "--laps", str(laps), "--rtf", str(rtf), "--out", str(run_dir), "--no-bag",
+                           "--arg", f"max_vel_x:={speed}"],
                           capture_output=True, text=True)
     metrics = run_dir / "metrics.json"
     if proc.returncode not in (0, 3) or not metrics.exists():
@@ -103,6 +106,7 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
     ap.add_argument("--speeds", type=float, nargs="+", default=[0.7, 0.9, 1.1, 1.2], help="max_vel_x values [m/s]")
     ap.add_argument("--seeds", default="1-10", help="random_scenario seeds: 1-10, 1,4,7 (default 1-10)")
     ap.add_argument("--obstacles", choices=OBSTACLE_MODES, default="right", help="obstacles of the courses")
+    ap.add_argument("--laps", type=int, default=2, help="laps per run (default 2: the free-drive score needs 120 s)")
     ap.add_argument("--rtf", type=float, default=1.0, help="real-time factor (default 1: the robot's rates)")
     ap.add_argument("--out", type=Path, default=None, help="directory of the runs (default: a temporary one)")
     a = ap.parse_args(argv)
@@ -110,6 +114,8 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
         a.seed_list = parse_seeds(a.seeds)
     except ValueError as e:
         ap.error(str(e))
+    if a.laps < 1:
+        ap.error("--laps must be at least 1")
     if any(v <= 0 for v in a.speeds):
         ap.error("--speeds must be positive")
     return a

@@ -24,12 +24,12 @@ T boundToInterval(const T& x, double lo, double hi, double eps) {
 
 struct VelocityCost {
   const TebConfig& c;
+  double max_vel_x;  // c.max_vel_x or the speed profile's lower limit over this segment
   template <typename T>
   bool operator()(const T* p1, const T* p2, const T* dt, T* r) const {
     const T v = segmentVelocity(p1, p2, dt[0]);
     const T omega = wrapAngleT(p2[2] - p1[2]) / dt[0];
-    r[0] =
-        T(std::sqrt(c.weight_max_vel_x)) * boundToInterval(v, -c.max_vel_x_backwards, c.max_vel_x, c.penalty_epsilon);
+    r[0] = T(std::sqrt(c.weight_max_vel_x)) * boundToInterval(v, -c.max_vel_x_backwards, max_vel_x, c.penalty_epsilon);
     r[1] = T(std::sqrt(c.weight_max_vel_theta)) *
            boundToInterval(omega, -c.max_vel_theta, c.max_vel_theta, c.penalty_epsilon);
     return true;

@@ -10,6 +10,8 @@
 //   std::string prefix() const;  // the namespace, for the names in the error messages
 #pragma once
 
+#include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -67,6 +69,9 @@ TebConfig readTebConfig(const Params& params) {
   get("min_turning_radius", c.min_turning_radius);
   get("wheelbase", c.wheelbase);
   get("cmd_angle_instead_rotvel", c.cmd_angle_instead_rotvel);
+  get("max_lateral_acc", c.max_lateral_acc);
+  get("curvature_window", c.curvature_window);
+  get("speed_profile_horizon", c.speed_profile_horizon);
   c.footprint_model = readFootprintModel(params);
   get("xy_goal_tolerance", c.xy_goal_tolerance);
   get("yaw_goal_tolerance", c.yaw_goal_tolerance);
@@ -99,6 +104,55 @@ TebConfig readTebConfig(const Params& params) {
   get("oscillation_recovery_min_duration", c.oscillation_recovery_min_duration);
   c.check(params.prefix());
   return c;
+}
+
+// The drive's limits from the robot config (carolo_description/config/<robot>.yaml, section drive; the
+// parameter server holds it at /robot/drive): all four are required.
+struct DriveLimits {
+  double max_linear_velocity = 0.0, max_angular_velocity = 0.0;
+  double max_linear_acceleration = 0.0, max_angular_acceleration = 0.0;
+};
+
+template <typename Params>
+DriveLimits readDriveLimits(const Params& drive) {
+  DriveLimits d;
+  const auto required = [&](const char* name, double& value) {
+    if (!drive.has(name))
+      throw carolo_params::ParameterError("parameter '" + drive.prefix() + "/" + name +
+                                          "' is required (the robot config's drive section)");
+    value = drive.read(name, 0.0);
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      std::ostringstream msg;
+      msg << "parameter '" << drive.prefix() << "/" << name << "' = " << value << " must be a positive number";
+      throw carolo_params::ParameterError(msg.str());
+    }
+  };
+  required("max_linear_velocity", d.max_linear_velocity);
+  required("max_angular_velocity", d.max_angular_velocity);
+  required("max_linear_acceleration", d.max_linear_acceleration);
+  required("max_angular_acceleration", d.max_angular_acceleration);
+  return d;
+}
+
+// The robot's drive bounds the planner: a limit the TEB's parameters leave unset is the drive's (the
+// speed runs up to the robot's top speed); a set one must not exceed the drive's.
+template <typename Params>
+void applyDriveLimits(TebConfig& c, const Params& teb_params, const DriveLimits& d) {
+  const auto bound = [&](const char* name, double& value, double drive_value, const char* drive_name) {
+    if (!teb_params.has(name)) {
+      value = drive_value;
+    } else if (value > drive_value) {
+      std::ostringstream msg;
+      msg << "parameter '" << teb_params.prefix() << "/" << name << "' = " << value << " exceeds the robot's drive/"
+          << drive_name << " " << drive_value;
+      throw carolo_params::ParameterError(msg.str());
+    }
+  };
+  bound("max_vel_x", c.max_vel_x, d.max_linear_velocity, "max_linear_velocity");
+  bound("max_vel_theta", c.max_vel_theta, d.max_angular_velocity, "max_angular_velocity");
+  bound("acc_lim_x", c.acc_lim_x, d.max_linear_acceleration, "max_linear_acceleration");
+  bound("acc_lim_theta", c.acc_lim_theta, d.max_angular_acceleration, "max_angular_acceleration");
+  c.check(teb_params.prefix());
 }
 
 }  // namespace carolo_teb_planner

@@ -51,6 +51,12 @@ struct TebConfig {
   bool cmd_angle_instead_rotvel = false;
   FootprintModel footprint_model;
 
+  // Speed profile along the global plan (speed_profile.h; not in teb_local_planner, whose speed is only
+  // bounded by max_vel_x): slow for curvature and to stop by the plan's end (a goal) at acc_lim_x.
+  double max_lateral_acc = 0.0;        // m/s^2, v^2 * curvature <= this; 0 = no lateral limit
+  double curvature_window = 1.2;       // m of plan each curvature is fitted over
+  double speed_profile_horizon = 6.0;  // m of the global plan ahead the profile looks at; 0 = off
+
   // Goal tolerance
   double xy_goal_tolerance = 0.2;
   double yaw_goal_tolerance = 0.1;

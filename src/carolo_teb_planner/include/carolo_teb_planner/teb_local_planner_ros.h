@@ -27,6 +27,8 @@ class TebLocalPlannerROS : public carolo_nav_core::BaseLocalPlanner {
   bool setPlan(const std::vector<geometry_msgs::PoseStamped>& plan) override;
   std::vector<geometry_msgs::PoseStamped> localPlan() const override;
   void reset() override;
+  // The configuration in use (after initialize): the parameters bounded by the robot's drive.
+  const TebConfig& config() const { return planner_->config(); }
 
  private:
   void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
@@ -45,6 +47,7 @@ class TebLocalPlannerROS : public carolo_nav_core::BaseLocalPlanner {
   carolo_costmap::CostmapSnapshot snapshot_;  // the costmap copy the planner works on
   ros::Subscriber odom_sub_;
   ros::Publisher local_plan_pub_;
+  ros::Publisher speed_limit_pub_;  // the speed profile's limit at the robot (std_msgs/Float64)
   mutable std::mutex odom_mutex_;
   Velocity odom_vel_;
   ros::Time odom_stamp_;

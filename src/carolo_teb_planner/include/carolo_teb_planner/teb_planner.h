@@ -11,6 +11,7 @@
 #include "carolo_nav_core/cost_grid.h"
 #include "carolo_teb_planner/band.h"
 #include "carolo_teb_planner/feasibility.h"
+#include "carolo_teb_planner/speed_profile.h"
 #include "carolo_teb_planner/teb_config.h"
 
 namespace carolo_teb_planner {
@@ -39,6 +40,11 @@ class TebPlanner {
 
   PlanResult plan(const PlanRequest& request);
   const TimedElasticBand& band() const { return band_; }
+  // The speed limit of the last plan() along the plan ahead of the robot (empty when off).
+  const PathSpeedLimit& speedLimit() const { return speed_limit_; }
+  // The profile for a request: the global plan from the robot up to speed_profile_horizon, stopping at its
+  // end if that is the goal and free_goal_vel is off.
+  PathSpeedLimit speedLimitFor(const PlanRequest& request) const;
   void reset();
 
   // Building blocks, public for tests (band.h, band_optimizer.h, feasibility.h, obstacles.h with
@@ -74,6 +80,7 @@ class TebPlanner {
   double oscillation_until_ = -1.0;
   double clock_ = 0.0;
   Velocity last_cmd_;
+  PathSpeedLimit speed_limit_;
 };
 
 }  // namespace carolo_teb_planner
