@@ -52,10 +52,7 @@ BandProfile profileOf(const TimedElasticBand& band, const Velocity& start_vel, b
   return p;
 }
 
-std::vector<Pose2D> prunePlan(const std::vector<Pose2D>& plan, const Pose2D& robot, double max_length,
-                              const CostGridView* grid) {
-  std::vector<Pose2D> out;
-  if (plan.empty()) return out;
+size_t closestPoseIndex(const std::vector<Pose2D>& plan, const Pose2D& robot) {
   size_t closest = 0;
   double best = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < plan.size(); ++i) {
@@ -65,6 +62,14 @@ std::vector<Pose2D> prunePlan(const std::vector<Pose2D>& plan, const Pose2D& rob
       closest = i;
     }
   }
+  return closest;
+}
+
+std::vector<Pose2D> prunePlan(const std::vector<Pose2D>& plan, const Pose2D& robot, double max_length,
+                              const CostGridView* grid) {
+  std::vector<Pose2D> out;
+  if (plan.empty()) return out;
+  const size_t closest = closestPoseIndex(plan, robot);
   double length = 0.0;
   for (size_t i = closest; i < plan.size(); ++i) {
     if (i > closest) length += std::hypot(plan[i].x - plan[i - 1].x, plan[i].y - plan[i - 1].y);

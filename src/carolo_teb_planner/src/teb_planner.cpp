@@ -69,15 +69,7 @@ PathSpeedLimit TebPlanner::speedLimitFor(const PlanRequest& request) const {
   // robot is needs the path on both sides) to speed_profile_horizon ahead; distances count from the closest
   // pose, where the band starts. The robot itself is no pose of the path: its offset would read as a kink.
   const std::vector<Pose2D>& plan = request.plan;
-  size_t closest = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < plan.size(); ++i) {
-    const double d = std::hypot(plan[i].x - request.robot.x, plan[i].y - request.robot.y);
-    if (d < best) {
-      best = d;
-      closest = i;
-    }
-  }
+  const size_t closest = closestPoseIndex(plan, request.robot);
   size_t first = closest;
   for (double behind = 0.0; first > 0 && behind < 0.5 * c.curvature_window; --first)
     behind += std::hypot(plan[first].x - plan[first - 1].x, plan[first].y - plan[first - 1].y);

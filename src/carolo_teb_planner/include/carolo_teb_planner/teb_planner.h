@@ -42,8 +42,8 @@ class TebPlanner {
   const TimedElasticBand& band() const { return band_; }
   // The speed limit of the last plan() along the plan ahead of the robot (empty when off).
   const PathSpeedLimit& speedLimit() const { return speed_limit_; }
-  // The profile for a request: the global plan from the robot up to speed_profile_horizon, stopping at its
-  // end if that is the goal and free_goal_vel is off.
+  // The profile for a request: along the global plan from its pose closest to the robot (distance 0) up to
+  // speed_profile_horizon, stopping at its end if that is the goal and free_goal_vel is off.
   PathSpeedLimit speedLimitFor(const PlanRequest& request) const;
   void reset();
 
