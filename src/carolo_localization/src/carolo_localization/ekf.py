@@ -231,8 +231,8 @@ class CycleReport:
     rejections: list[Rejection] = field(default_factory=list)
     rewound: bool = False
     predicted_without_measurement: bool = False
-    # (source, seconds) where a source's consecutive stamps lie further apart than sensor_timeout:
-    # messages lost before the filter (a subscriber queue overflowing under load, a dropped link).
+    # (source, seconds) where a source's consecutive stamps lie more than GAP_PERIODS of its usual periods
+    # (and sensor_timeout) apart: messages lost before the filter (a queue overflowing, a dropped link).
     stamp_gaps: list[tuple[str, float]] = field(default_factory=list)
     # Filter time [s] spent predicting a moving robot with a command older than control_timeout
     # (robot_localization then predicts a stop; if the base still drives, the estimate falls behind).
