@@ -34,6 +34,18 @@ def make_filter(**kw) -> LocalizationFilter:
     return LocalizationFilter(params)
 
 
+def vx_vyaw_control(deceleration: float, gain: float) -> ControlParams:
+    """Control of vx and vyaw, timeout 0.3 s, acceleration limit 0.5; the given deceleration and gains."""
+    return ControlParams(
+        enabled=np.array([False, False, False, True, False, True, False, False]),
+        timeout=0.3,
+        acceleration_limits=np.full(STATE_SIZE, 0.5),
+        deceleration_limits=np.full(STATE_SIZE, deceleration),
+        acceleration_gains=np.full(STATE_SIZE, gain),
+        deceleration_gains=np.full(STATE_SIZE, gain),
+    )
+
+
 def twist(
     stamp: float, vx: float, vyaw: float, var: float = 1e-4, source: str = "odom0 twist"
 ) -> Measurement:
@@ -258,14 +270,7 @@ def test_control_input_ramps_velocity_at_limit_then_times_out() -> None:
     After control_timeout without a command the target is zero and vx decelerates at the
     deceleration limit (robot_localization's behaviour, hence the thesis's warning on the timeout).
     """
-    control = ControlParams(
-        enabled=np.array([False, False, False, True, False, True, False, False]),
-        timeout=0.3,
-        acceleration_limits=np.full(STATE_SIZE, 0.5),
-        deceleration_limits=np.full(STATE_SIZE, 0.25),
-        acceleration_gains=np.full(STATE_SIZE, 100.0),
-        deceleration_gains=np.full(STATE_SIZE, 100.0),
-    )
+    control = vx_vyaw_control(deceleration=0.25, gain=100.0)
     f = make_filter(use_control=True, control=control, sensor_timeout=0.01)
     f.enqueue(yaw_meas(0.0, 0.0))
     f.update(0.0)
@@ -353,14 +358,7 @@ def test_slow_source_is_no_gap() -> None:
 def test_stale_control_time_is_the_span_predicted_past_the_timeout() -> None:
     """Commands stop at 1 s while the wheels keep reporting 0.5 m/s: the moving robot is predicted on a
     stale command from 1 s + control_timeout on, i.e. for the analytic (2 - 1.3) s."""
-    control = ControlParams(
-        enabled=np.array([False, False, False, True, False, True, False, False]),
-        timeout=0.3,
-        acceleration_limits=np.full(STATE_SIZE, 0.5),
-        deceleration_limits=np.full(STATE_SIZE, 0.5),
-        acceleration_gains=np.full(STATE_SIZE, 1.0),
-        deceleration_gains=np.full(STATE_SIZE, 1.0),
-    )
+    control = vx_vyaw_control(deceleration=0.5, gain=1.0)
     f = make_filter(use_control=True, control=control)
     stale = 0.0
     for k in range(201):

@@ -25,14 +25,20 @@ TebConfig fromText(const std::string& body) {
   return readTebConfig(YamlParams::parse("TebLocalPlannerROS:\n" + body, "TebLocalPlannerROS", "test.yaml"));
 }
 
-// The message of the ParameterError fromText(body) throws ("" when it throws none).
-std::string errorOf(const std::string& body) {
+// The message of the ParameterError f() throws ("" when it throws none).
+template <typename F>
+std::string messageOf(F&& f) {
   try {
-    fromText(body);
+    f();
   } catch (const ParameterError& e) {
     return e.what();
   }
   return "";
+}
+
+// The message of the ParameterError fromText(body) throws ("" when it throws none).
+std::string errorOf(const std::string& body) {
+  return messageOf([&] { fromText(body); });
 }
 
 // Records the names a reader asks for, to find keys in a file that nothing reads (typos).
@@ -124,35 +130,27 @@ TEST(YamlParams, ReadsNestedNamespacesAndPoints) {
 }
 
 TEST(YamlParams, ErrorsNameTheFileTheNamespaceAndTheKey) {
-  const auto message = [](auto&& f) -> std::string {
-    try {
-      f();
-    } catch (const ParameterError& e) {
-      return e.what();
-    }
-    return "";
-  };
   // A missing file.
-  std::string m = message([] { YamlParams::load("/nonexistent/navigation.yaml", "TebLocalPlannerROS"); });
+  std::string m = messageOf([] { YamlParams::load("/nonexistent/navigation.yaml", "TebLocalPlannerROS"); });
   EXPECT_NE(m.find("'/nonexistent/navigation.yaml'"), std::string::npos) << m;
   EXPECT_NE(m.find("TebLocalPlannerROS"), std::string::npos) << m;
   // A parse error, with yaml-cpp's line and column (1-based).
-  m = message([] { YamlParams::parse("ns:\n  a: [1, 2\n  b: 3\n", "ns", "bad.yaml"); });
+  m = messageOf([] { YamlParams::parse("ns:\n  a: [1, 2\n  b: 3\n", "ns", "bad.yaml"); });
   EXPECT_NE(m.find("cannot parse parameter file 'bad.yaml' (namespace 'ns'): line "), std::string::npos) << m;
   EXPECT_NE(m.find(", column "), std::string::npos) << m;
-  m = message([] { YamlParams::parse("ns:\n  a: 1\n a: 2\n", "ns", "bad.yaml"); });
+  m = messageOf([] { YamlParams::parse("ns:\n  a: 1\n a: 2\n", "ns", "bad.yaml"); });
   EXPECT_NE(m.find("line 3"), std::string::npos) << m;
   // A missing namespace (also one that is not a map).
-  m = message([] { YamlParams::parse("a: 1\n", "TebLocalPlannerROS", "doc"); });
+  m = messageOf([] { YamlParams::parse("a: 1\n", "TebLocalPlannerROS", "doc"); });
   EXPECT_NE(m.find("'doc' has no namespace 'TebLocalPlannerROS'"), std::string::npos) << m;
   EXPECT_THROW(YamlParams::parse("a: 1\n", "a", "doc"), ParameterError);
   EXPECT_THROW(YamlParams::parse("a:\n  b: 1\n", "a/b/c", "doc"), ParameterError);
   // A duplicate key: yaml-cpp would keep the first, rosparam the last.
-  m = message([] { YamlParams::parse("ns:\n  a: 1\n  b: 2\n  a: 3\n", "ns", "dup.yaml"); });
+  m = messageOf([] { YamlParams::parse("ns:\n  a: 1\n  b: 2\n  a: 3\n", "ns", "dup.yaml"); });
   EXPECT_NE(m.find("'dup.yaml' has the key 'a' twice (line 4)"), std::string::npos) << m;
   // A wrong type: the full name, what was expected, what is there and where.
   const YamlParams p = YamlParams::parse("x:\n  y:\n    v: fast\n", "x/y", "f.yaml");
-  m = message([&] { p.read("v", 0.0); });
+  m = messageOf([&] { p.read("v", 0.0); });
   EXPECT_NE(m.find("parameter 'f.yaml:x/y/v' has the wrong type: expected a double, got the string 'fast' (line 3)"),
             std::string::npos)
       << m;
@@ -257,14 +255,6 @@ TEST(TebParams, CheckOfACodeBuiltConfigurationNamesThePrefix) {
 }
 
 TEST(TebParams, RobotDriveFillsUnsetLimitsAndRejectsHigherOnes) {
-  const auto message = [](auto&& f) -> std::string {
-    try {
-      f();
-    } catch (const ParameterError& e) {
-      return e.what();
-    }
-    return "";
-  };
   const YamlParams drive = YamlParams::parse(
       "drive:\n  max_linear_velocity: 1.2\n  max_angular_velocity: 3.0\n  max_linear_acceleration: 1.0\n"
       "  max_angular_acceleration: 3.0\n",
@@ -280,11 +270,11 @@ TEST(TebParams, RobotDriveFillsUnsetLimitsAndRejectsHigherOnes) {
       YamlParams::parse("TebLocalPlannerROS:\n  max_vel_x: 2.0\n", "TebLocalPlannerROS", "nav.yaml");
   TebConfig f = readTebConfig(fast);
   const std::string m =
-      message([&] { carolo_teb_planner::applyDriveLimits(f, fast, carolo_teb_planner::readDriveLimits(drive)); });
+      messageOf([&] { carolo_teb_planner::applyDriveLimits(f, fast, carolo_teb_planner::readDriveLimits(drive)); });
   EXPECT_NE(m.find("'nav.yaml:TebLocalPlannerROS/max_vel_x' = 2 exceeds the robot's drive/max_linear_velocity 1.2"),
             std::string::npos)
       << m;
   const YamlParams partial = YamlParams::parse("drive:\n  max_linear_velocity: 1.2\n", "drive", "robot.yaml");
-  const std::string missing = message([&] { carolo_teb_planner::readDriveLimits(partial); });
+  const std::string missing = messageOf([&] { carolo_teb_planner::readDriveLimits(partial); });
   EXPECT_NE(missing.find("'robot.yaml:drive/max_angular_velocity' is required"), std::string::npos) << missing;
 }
