@@ -52,6 +52,21 @@ BandProfile profileOf(const TimedElasticBand& band, const Velocity& start_vel, b
   return p;
 }
 
+Pose2D predictPose(const Pose2D& pose, const Velocity& vel, double duration) {
+  const double turn = vel.omega * duration;
+  Pose2D next = pose;
+  if (std::abs(turn) > 1e-9) {
+    const double radius = vel.v / vel.omega;
+    next.x += radius * (std::sin(pose.theta + turn) - std::sin(pose.theta));
+    next.y -= radius * (std::cos(pose.theta + turn) - std::cos(pose.theta));
+  } else {
+    next.x += vel.v * duration * std::cos(pose.theta);
+    next.y += vel.v * duration * std::sin(pose.theta);
+  }
+  next.theta = wrapAngle(pose.theta + turn);
+  return next;
+}
+
 size_t closestPoseIndex(const std::vector<Pose2D>& plan, const Pose2D& robot) {
   size_t closest = 0;
   double best = std::numeric_limits<double>::infinity();

@@ -71,12 +71,23 @@ std::vector<double> pathCurvature(const std::vector<Pose2D>& path, double window
   return kappa;
 }
 
-std::vector<double> speedProfile(const std::vector<Pose2D>& path, const SpeedLimits& limits, bool stop_at_end) {
+std::vector<double> headingCurvature(const std::vector<Pose2D>& path, double min_segment) {
   const size_t n = path.size();
+  std::vector<double> kappa(n, 0.0);
+  for (size_t i = 0; i + 1 < n; ++i) {
+    const double ds = std::max(min_segment, std::hypot(path[i + 1].x - path[i].x, path[i + 1].y - path[i].y));
+    const double k = std::abs(wrapAngle(path[i + 1].theta - path[i].theta)) / ds;
+    kappa[i] = std::max(kappa[i], k);
+    kappa[i + 1] = std::max(kappa[i + 1], k);
+  }
+  return kappa;
+}
+
+std::vector<double> curvatureSpeedProfile(const std::vector<double>& s, const std::vector<double>& kappa,
+                                          const SpeedLimits& limits, bool stop_at_end) {
+  const size_t n = s.size();
   std::vector<double> v(n, limits.max_vel);
   if (n == 0) return v;
-  const std::vector<double> s = arcLengths(path);
-  const std::vector<double> kappa = pathCurvature(path, limits.curvature_window);
   for (size_t i = 0; i < n; ++i) {
     if (kappa[i] <= 1e-9) continue;
     v[i] = std::min(v[i], limits.max_vel_theta / kappa[i]);
@@ -89,6 +100,10 @@ std::vector<double> speedProfile(const std::vector<Pose2D>& path, const SpeedLim
   }
   for (size_t i = n - 1; i-- > 0;) v[i] = std::min(v[i], std::sqrt(v[i + 1] * v[i + 1] + a2 * (s[i + 1] - s[i])));
   return v;
+}
+
+std::vector<double> speedProfile(const std::vector<Pose2D>& path, const SpeedLimits& limits, bool stop_at_end) {
+  return curvatureSpeedProfile(arcLengths(path), pathCurvature(path, limits.curvature_window), limits, stop_at_end);
 }
 
 double profileAt(const std::vector<double>& arc, const std::vector<double>& profile, double s) {
@@ -111,6 +126,18 @@ double PathSpeedLimit::minOver(double s0, double s1) const {
   for (size_t i = 0; i < arc.size(); ++i)
     if (arc[i] > s0 && arc[i] < s1) lowest = std::min(lowest, v[i]);
   return lowest;
+}
+
+PathSpeedLimit PathSpeedLimit::lowerOf(const PathSpeedLimit& other) const {
+  if (other.empty()) return *this;
+  if (empty()) return other;
+  PathSpeedLimit lower;
+  lower.arc = arc;
+  lower.arc.insert(lower.arc.end(), other.arc.begin(), other.arc.end());
+  std::sort(lower.arc.begin(), lower.arc.end());
+  lower.arc.erase(std::unique(lower.arc.begin(), lower.arc.end()), lower.arc.end());
+  for (double a : lower.arc) lower.v.push_back(std::min(at(a), other.at(a)));
+  return lower;
 }
 
 }  // namespace carolo_teb_planner

@@ -77,6 +77,7 @@ const Check kChecks[] = {
     Range{"wheelbase", &TebConfig::wheelbase, 0.001, 100.0},
     Range{"max_lateral_acc", &TebConfig::max_lateral_acc, 0.0, 100.0},
     Range{"curvature_window", &TebConfig::curvature_window, 0.05, 100.0},
+    Range{"control_delay", &TebConfig::control_delay, 0.0, 1.0},
     Range{"speed_profile_horizon", &TebConfig::speed_profile_horizon, 0.0, 1000.0},
     FootprintCheck{},
     // Goal tolerance

@@ -91,6 +91,21 @@ PathSpeedLimit TebPlanner::speedLimitFor(const PlanRequest& request) const {
   const double at_robot = limit.arc[closest - first];
   for (double& s : limit.arc) s -= at_robot;
   limit.v = speedProfile(ahead, limits, ends_at_goal);
+  return limit.lowerOf(bandSpeedLimit(request.robot, limits));
+}
+
+PathSpeedLimit TebPlanner::bandSpeedLimit(const Pose2D& robot, const SpeedLimits& limits) const {
+  // The plan's curvature, fitted over a window, flattens a swerve around an obstacle (an S whose two bends
+  // cancel in the fit): at 1.2 m/s the robot reached it at full speed and could not turn in time. The last
+  // band drives that swerve, and its headings say how sharply.
+  PathSpeedLimit limit;
+  if (band_.size() < 3) return limit;
+  std::vector<Pose2D> band;
+  for (const auto& p : band_.poses) band.push_back({p[0], p[1], p[2]});
+  const size_t closest = closestPoseIndex(band, robot);
+  const std::vector<Pose2D> ahead(band.begin() + closest, band.end());
+  limit.arc = arcLengths(ahead);
+  limit.v = curvatureSpeedProfile(limit.arc, headingCurvature(ahead), limits, false);
   return limit;
 }
 
@@ -148,15 +163,29 @@ bool TebPlanner::updateOscillation(const Velocity& cmd, double now) {
   return now < oscillation_until_;
 }
 
-PlanResult TebPlanner::plan(const PlanRequest& request) {
+PlanResult TebPlanner::plan(const PlanRequest& measured) {
   PlanResult result;
-  clock_ += request.control_period;
-  const Pose2D& robot = request.robot;
-  if (!std::isfinite(robot.x) || !std::isfinite(robot.y) || !std::isfinite(robot.theta)) {
+  clock_ += measured.control_period;
+  if (!std::isfinite(measured.robot.x) || !std::isfinite(measured.robot.y) || !std::isfinite(measured.robot.theta)) {
     result.message = "robot pose is not finite";
-    result.cmd = brake(request);
+    result.cmd = brake(measured);
     return result;
   }
+  // The command acts control_delay after the pose was measured, and until then the robot drives on the last
+  // command. Planning from where it will be takes that lag out of the loop: with it, the robot weaved across
+  // its lane at 1.2 m/s (a limit cycle of about 2 s).
+  PlanRequest request = measured;
+  if (config_.control_delay > 0.0) {
+    // The last command is what the robot drives on unless someone else commanded since (the navigator brakes
+    // without asking the planner): then it is far from the measured velocity, and the measurement is used.
+    const double reach = config_.control_delay + 2.0 * measured.control_period;
+    const bool last_cmd_acts =
+        std::abs(last_cmd_.v - measured.robot_vel.v) <= config_.acc_lim_x * reach + 0.05 &&
+        std::abs(last_cmd_.omega - measured.robot_vel.omega) <= config_.acc_lim_theta * reach + 0.1;
+    request.robot_vel = last_cmd_acts ? last_cmd_ : measured.robot_vel;
+    request.robot = predictPose(measured.robot, request.robot_vel, config_.control_delay);
+  }
+  const Pose2D& robot = request.robot;
   if (request.plan.empty()) {
     result.message = "empty global plan";
     result.cmd = brake(request);
@@ -164,7 +193,8 @@ PlanResult TebPlanner::plan(const PlanRequest& request) {
   }
   const bool goal_in_reach = [&] {
     const Pose2D& g = request.plan.back();
-    return request.plan_ends_at_goal && std::hypot(g.x - robot.x, g.y - robot.y) <= config_.xy_goal_tolerance;
+    return request.plan_ends_at_goal &&
+           std::hypot(g.x - measured.robot.x, g.y - measured.robot.y) <= config_.xy_goal_tolerance;
   }();
   speed_limit_ = speedLimitFor(request);
   BandIssue issue = BandIssue::kNone;

@@ -141,14 +141,47 @@ TEST(SpeedProfile, PathSpeedLimitLooksUpAndTakesTheMinimumOverASpan) {
   EXPECT_NEAR(limit.minOver(1.5, 2.5), 0.6, 1e-12);
 }
 
+TEST(SpeedProfile, HeadingCurvatureOfAnArcIsItsTurnOverItsChord) {
+  // poses 0.3 m of arc apart on circles with their exact headings, as a band's: the turn θ = 0.3 / r over
+  // the chord 2 r sin(θ / 2), which is 1/r to 0.4 % at r = 1
+  for (double r : {1.0, 1.5, 4.0}) {
+    const double turn = 0.3 / r;
+    std::vector<Pose2D> arc;
+    for (int i = 0; i * turn <= M_PI / 2; ++i)
+      arc.push_back({r * std::sin(i * turn), r * (1 - std::cos(i * turn)), i * turn});
+    for (double k : headingCurvature(arc)) EXPECT_NEAR(k, turn / (2 * r * std::sin(turn / 2)), 1e-9) << "r " << r;
+  }
+  const std::vector<double> flat = headingCurvature({{0, 0, 0}, {0.3, 0, 0}, {0.6, 0, 0}});
+  for (double k : flat) EXPECT_EQ(k, 0.0);
+}
+
+TEST(SpeedProfile, LowerOfIsThePointwiseMinimumAndNeverAbove) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> speed(0.2, 1.2), step(0.05, 0.6);
+  for (int trial = 0; trial < 50; ++trial) {
+    PathSpeedLimit a, b;
+    for (double s = 0.0; s < 4.0; s += step(rng)) a.arc.push_back(s), a.v.push_back(speed(rng));
+    for (double s = step(rng); s < 5.0; s += step(rng)) b.arc.push_back(s), b.v.push_back(speed(rng));
+    const PathSpeedLimit low = a.lowerOf(b);
+    for (double s : low.arc) EXPECT_DOUBLE_EQ(low.at(s), std::min(a.at(s), b.at(s)));
+    // between samples the chord of a concave minimum lies below it: conservative
+    for (double s = -0.5; s < 5.5; s += 0.01) EXPECT_LE(low.at(s), std::min(a.at(s), b.at(s)) + 1e-12) << s;
+  }
+  EXPECT_DOUBLE_EQ(PathSpeedLimit().lowerOf(PathSpeedLimit()).at(1.0), std::numeric_limits<double>::infinity());
+}
+
 namespace {
 
+// The deployed configuration for driveAlong's unicycle, which acts on a command at once (no
+// control_delay to compensate).
 TebConfig deployedConfig() {
-  return readDeployedTebConfig(CAROLO_NAVIGATION_YAML, CAROLO_ROBOT_YAML);
+  TebConfig c = readDeployedTebConfig(CAROLO_NAVIGATION_YAML, CAROLO_ROBOT_YAML);
+  c.control_delay = 0.0;
+  return c;
 }
 
 struct Drive {
-  std::vector<double> s_along, v;
+  std::vector<double> s_along, v, omega;
   Pose2D end;
 };
 
@@ -173,6 +206,7 @@ Drive driveAlong(TebPlanner& planner, const std::vector<Pose2D>& plan, int cycle
     driven += vel.v * period;
     d.s_along.push_back(driven);
     d.v.push_back(vel.v);
+    d.omega.push_back(vel.omega);
   }
   d.end = pose;
   return d;
@@ -212,4 +246,31 @@ TEST(SpeedProfile, PlannerCanStopWithinTheRemainingPlanAtEveryCycle) {
     EXPECT_LE(d.v[k] * d.v[k] / (2 * c.acc_lim_x), left + c.xy_goal_tolerance + 0.05) << "cycle " << k;
   }
   EXPECT_NEAR(d.end.x, 3.0, c.xy_goal_tolerance);
+}
+
+TEST(SpeedProfile, PlannerSlowsForASwerveWithinItsLateralAcceleration) {
+  // A lane change of 0.5 m over 1.5 m (y = 0.25 (1 - cos(pi x' / 1.5)), curvature up to 1.1 /m) between
+  // straights: at 1.2 m/s it would take 1.3 m/s^2. The plan's fitted curvature flattens the S (its bends
+  // cancel in a 1.2 m window); the band's turns do not, so the robot slows to keep max_lateral_acc.
+  TebConfig c = deployedConfig();
+  c.max_vel_x = 1.2;
+  c.free_goal_vel = true;
+  TebPlanner planner(c);
+  const double lead = 4.0, length = 1.5, shift = 0.5;
+  std::vector<Pose2D> plan = straight(lead);
+  for (double x = 0.05; x <= length + 1e-9; x += 0.05) {
+    const double y = 0.5 * shift * (1 - std::cos(M_PI * x / length));
+    const double slope = 0.5 * shift * M_PI / length * std::sin(M_PI * x / length);
+    plan.push_back({lead + x, y, std::atan(slope)});
+  }
+  for (double x = 0.05; x <= 4.0 + 1e-9; x += 0.05) plan.push_back({lead + length + x, shift, 0.0});
+  const Drive d = driveAlong(planner, plan, 100);
+  double worst_lateral = 0.0, top = 0.0;
+  for (size_t k = 0; k < d.v.size(); ++k) {
+    worst_lateral = std::max(worst_lateral, std::abs(d.v[k] * d.omega[k]));
+    if (d.s_along[k] < lead - 1.5) top = std::max(top, d.v[k]);
+  }
+  EXPECT_GT(top, 1.1) << "top speed before the swerve";
+  EXPECT_LE(worst_lateral, 1.2 * c.max_lateral_acc) << "v * omega of the commands";
+  EXPECT_NEAR(d.end.y, shift, 0.05) << "the robot ends on the shifted lane";
 }

@@ -116,6 +116,50 @@ DriveRun closedLoop(TebPlanner& planner, const std::vector<Pose2D>& plan, const 
   return run;
 }
 
+// Drives an ideal unicycle on which each command acts `delay` seconds after the pose it was planned
+// from (the robot's pipeline: pose estimate, planning, transport, the drive's response), integrated in
+// 5 ms steps. Records the pose at every control cycle.
+DriveRun delayedLoop(TebPlanner& planner, const std::vector<Pose2D>& plan, const Grid& grid, Pose2D start,
+                     double seconds, double period, double delay) {
+  DriveRun run;
+  Pose2D pose = start;
+  Velocity acting;
+  std::vector<std::pair<double, Velocity>> pending;  // (time it starts acting, command)
+  const CostGridView view = grid.view();
+  const double step = 0.005;
+  const int steps_per_cycle = static_cast<int>(std::lround(period / step));
+  for (int k = 0; k * period < seconds; ++k) {
+    PlanRequest req;
+    req.robot = pose;
+    req.robot_vel = acting;
+    req.plan = plan;
+    req.control_period = period;
+    req.grid = &view;
+    const PlanResult res = planner.plan(req);
+    if (!res.ok) ++run.failures;
+    run.commands.push_back(res.cmd);
+    pending.emplace_back(k * period + delay, res.cmd);
+    for (int i = 0; i < steps_per_cycle; ++i) {
+      const double t = k * period + i * step;
+      while (!pending.empty() && pending.front().first <= t + 1e-9) {
+        acting = pending.front().second;
+        pending.erase(pending.begin());
+      }
+      pose = predictPose(pose, acting, step);
+    }
+    run.trajectory.push_back(pose);
+  }
+  return run;
+}
+
+// The largest |y| of the trajectory once the robot is past x0 and before x1 (on a plan along y = 0).
+double lateralSwing(const DriveRun& run, double x0, double x1) {
+  double worst = 0.0;
+  for (const auto& p : run.trajectory)
+    if (p.x > x0 && p.x < x1) worst = std::max(worst, std::abs(p.y));
+  return worst;
+}
+
 // Band limits over the first feasibility_check_no_poses segments, where the commands come from.
 void expectBandWithinLimits(const DriveRun& run, const TebConfig& c, double tol) {
   const size_t k = static_cast<size_t>(c.feasibility_check_no_poses);
@@ -150,15 +194,25 @@ TebConfig deployedConfig() {
   return readDeployedTebConfig(CAROLO_NAVIGATION_YAML, CAROLO_ROBOT_YAML);
 }
 
+// The deployed configuration for closedLoop's unicycle, which acts on a command at once: the deployed
+// control_delay would plan from a pose it never reaches (delayedLoop tests the delay).
+TebConfig idealRobotConfig() {
+  TebConfig c = deployedConfig();
+  c.control_delay = 0.0;
+  return c;
+}
+
 }  // namespace
 
 TEST(TebPlanner, StraightPlanIsFollowedWithinLimits) {
-  TebConfig c = deployedConfig();
+  TebConfig c = idealRobotConfig();
   // This test checks the band's (soft) limits. The deployed via-points (weight 10 every 0.3 m) hold
   // the poses of the braking band near the goal to the plan and outweigh the soft acceleration limit
   // (weight 1): its last segments decelerate up to 25 % beyond acc_lim_x (measured). The commands stay
   // within acc_lim_x either way (expectCommandsWithinLimits); the thesis's weight keeps the band within.
+  // At the thesis's 0.7 m/s: braking from the robot's 1.2 over the 6 m plan the band exceeds it by 14 %.
   c.weight_viapoint = 5.0;
+  c.max_vel_x = 0.7;
   TebPlanner planner(c);
   Grid grid;
   const auto plan = straightPlan(6.0);
@@ -175,11 +229,13 @@ TEST(TebPlanner, StraightPlanIsFollowedWithinLimits) {
 }
 
 TEST(TebPlanner, CurvedPlanIsFollowedViaPoints) {
-  TebConfig c = deployedConfig();  // its max_vel_theta 1.2 covers the arc's 0.7 / 2 = 0.35 rad/s
+  TebConfig c = idealRobotConfig();  // its max_vel_theta 1.2 covers the arc's 0.7 / 2 = 0.35 rad/s
   // This test checks the band's (soft) limits: with the deployed acc_lim_theta 1.5 (a differential
   // drive's) the band turning into the arc exceeds the soft velocity/acceleration limits by up to
-  // 24 % (measured); the commands are clamped to them either way. The thesis's 0.3 keeps the band within.
+  // 24 % (measured); the commands are clamped to them either way. The thesis's 0.3 and 0.7 m/s keep the
+  // band within (at the robot's 1.2 m/s its braking exceeds acc_lim_x by 12 %).
   c.acc_lim_theta = 0.3;
+  c.max_vel_x = 0.7;
   TebPlanner planner(c);
   Grid grid;
   const double R = 2.0;
@@ -195,7 +251,7 @@ TEST(TebPlanner, CurvedPlanIsFollowedViaPoints) {
 }
 
 TEST(TebPlanner, KeepsMinObstacleDistNextToThePlan) {
-  TebConfig c = deployedConfig();
+  TebConfig c = idealRobotConfig();
   // The band's end is fixed on the plan at the lookahead, and this plan runs 0.08 m beside the
   // obstacle (a real one keeps off it: the global costmap's inflation). With the deployed 2.5 m the
   // fixed end slides past the obstacle and the poses next to it cannot keep min_obstacle_dist from it.
@@ -219,7 +275,7 @@ TEST(TebPlanner, KeepsMinObstacleDistNextToThePlan) {
 }
 
 TEST(TebPlanner, CircularFootprintKeepsClearanceFromItsEdge) {
-  TebConfig c = deployedConfig();
+  TebConfig c = idealRobotConfig();
   c.footprint_model.type = FootprintModel::Type::kCircular;
   c.footprint_model.radius = 0.2245;
   c.min_obstacle_dist = 0.1;
@@ -236,7 +292,7 @@ TEST(TebPlanner, CircularFootprintKeepsClearanceFromItsEdge) {
 namespace {
 // A car-like robot instead of the deployed differential drive.
 TebConfig carLikeConfig() {
-  TebConfig c = deployedConfig();
+  TebConfig c = idealRobotConfig();
   c.min_turning_radius = 1.0;
   c.wheelbase = 0.4;
   c.max_vel_theta = 0.7;
@@ -370,6 +426,32 @@ TEST(TebPlanner, FeasibilityCheckIgnoresHeadingJitterButNotABackAndForthSweep) {
   EXPECT_EQ(detail.rfind("extra rotation", 0), 0u) << detail;
 }
 
+TEST(TebPlanner, ControlDelayCompensationTracksAsWithoutDelay) {
+  // A lateral step of 0.1 m at the robot's top speed. With a pipeline delay of 0.15 s the uncompensated
+  // planner turns too late and swings across the plan; planning from the pose predicted over the delay
+  // must track as the same planner does on a robot without delay (the reference).
+  TebConfig c = deployedConfig();
+  c.max_vel_x = 1.2;
+  c.control_delay = 0.0;
+  const double period = 0.1, delay = 0.15;
+  Grid grid;
+  const auto plan = straightPlan(11.0);
+  const Pose2D start{0.0, 0.1, 0.0};
+  TebPlanner ideal_planner(c);
+  const DriveRun ideal = delayedLoop(ideal_planner, plan, grid, start, 10.0, period, 0.0);
+  TebPlanner late_planner(c);
+  const DriveRun late = delayedLoop(late_planner, plan, grid, start, 10.0, period, delay);
+  c.control_delay = delay;
+  TebPlanner compensated_planner(c);
+  const DriveRun compensated = delayedLoop(compensated_planner, plan, grid, start, 10.0, period, delay);
+  const double x0 = 3.0, x1 = 9.0;  // after the step's first correction, before the braking for the goal
+  printf("swing ideal %.4f late %.4f compensated %.4f\n", lateralSwing(ideal, x0, x1), lateralSwing(late, x0, x1),
+         lateralSwing(compensated, x0, x1));
+  EXPECT_EQ(ideal.failures + late.failures + compensated.failures, 0);
+  EXPECT_LT(lateralSwing(compensated, x0, x1), lateralSwing(ideal, x0, x1) + 0.01);
+  EXPECT_GT(lateralSwing(late, x0, x1), 2.0 * lateralSwing(compensated, x0, x1));
+}
+
 TEST(TebPlanner, OscillationDetectorTriggersOnAlternatingTurns) {
   TebConfig c;
   TebPlanner planner(c);
@@ -383,6 +465,22 @@ TEST(TebPlanner, OscillationDetectorTriggersOnAlternatingTurns) {
   for (int i = 0; i < 40; ++i, t += 0.2)
     if (!planner.updateOscillation({0.5, 0.2}, t) && off_at < 0) off_at = t;
   EXPECT_GT(off_at, 0);
+}
+
+TEST(TebPlanner, PredictPoseDrivesExactArcs) {
+  // A quarter circle of radius 1 from the origin ends at (1, 1) heading +y; a straight and a reverse turn.
+  const Pose2D quarter = predictPose({0, 0, 0}, {1.0, 1.0}, M_PI / 2);
+  EXPECT_NEAR(quarter.x, 1.0, 1e-12);
+  EXPECT_NEAR(quarter.y, 1.0, 1e-12);
+  EXPECT_NEAR(quarter.theta, M_PI / 2, 1e-12);
+  const Pose2D straight = predictPose({1, 2, M_PI / 4}, {0.5, 0.0}, 2.0);
+  EXPECT_NEAR(straight.x, 1 + std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(straight.y, 2 + std::sqrt(0.5), 1e-12);
+  // Reversing while turning left: the velocity is -(cos θ, sin θ), so x = -sin θ, y = cos θ - 1.
+  const Pose2D back = predictPose({0, 0, 0}, {-1.0, 1.0}, M_PI / 2);
+  EXPECT_NEAR(back.x, -1.0, 1e-12);
+  EXPECT_NEAR(back.y, -1.0, 1e-12);
+  EXPECT_NEAR(back.theta, M_PI / 2, 1e-12);
 }
 
 TEST(TebPlanner, PrunePlanStartsAtTheRobotAndStopsAtTheLookahead) {

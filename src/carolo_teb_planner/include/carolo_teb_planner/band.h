@@ -62,6 +62,9 @@ T segmentVelocity(const T* p1, const T* p2, const T& dt) {
 
 double segmentLength(const std::array<double, 3>& a, const std::array<double, 3>& b);
 
+// Where a unicycle at pose ends after driving vel for duration seconds (an exact arc).
+Pose2D predictPose(const Pose2D& pose, const Velocity& vel, double duration);
+
 // The index of the plan's pose closest to the robot (0 for an empty plan).
 size_t closestPoseIndex(const std::vector<Pose2D>& plan, const Pose2D& robot);
 // The plan from the point closest to the robot up to max length along it (and inside the grid).

@@ -71,6 +71,7 @@ TebConfig readTebConfig(const Params& params) {
   get("cmd_angle_instead_rotvel", c.cmd_angle_instead_rotvel);
   get("max_lateral_acc", c.max_lateral_acc);
   get("curvature_window", c.curvature_window);
+  get("control_delay", c.control_delay);
   get("speed_profile_horizon", c.speed_profile_horizon);
   c.footprint_model = readFootprintModel(params);
   get("xy_goal_tolerance", c.xy_goal_tolerance);

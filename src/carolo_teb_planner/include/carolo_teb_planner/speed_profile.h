@@ -27,8 +27,18 @@ std::vector<double> arcLengths(const std::vector<Pose2D>& path);
 // value (a path shorter than the window gets one fit over all of it).
 std::vector<double> pathCurvature(const std::vector<Pose2D>& path, double window);
 
-// The speed limit at each pose of the path: the curvature limits, then braking at `deceleration` from each
-// later limit (v_i^2 <= v_j^2 + 2 a (s_j - s_i)); with stop_at_end, also to 0 at s_end - stop_margin.
+// Unsigned curvature at each pose from the poses' own headings: the larger turn per metre of its two
+// segments (for a trajectory such as the band, whose headings are what the robot will drive; segments
+// shorter than min_segment count as that long).
+std::vector<double> headingCurvature(const std::vector<Pose2D>& path, double min_segment = 0.05);
+
+// The speed limit at arc lengths s with curvatures kappa: the curvature limits, then braking at
+// `deceleration` from each later limit (v_i^2 <= v_j^2 + 2 a (s_j - s_i)); with stop_at_end, also to 0 at
+// s_end - stop_margin.
+std::vector<double> curvatureSpeedProfile(const std::vector<double>& s, const std::vector<double>& kappa,
+                                          const SpeedLimits& limits, bool stop_at_end);
+
+// curvatureSpeedProfile along a path with pathCurvature's curvature.
 std::vector<double> speedProfile(const std::vector<Pose2D>& path, const SpeedLimits& limits, bool stop_at_end);
 
 // The profile's value at arc length s (linear between poses; beyond the ends, the end values).
@@ -42,6 +52,8 @@ struct PathSpeedLimit {
   double at(double s) const;
   // The lowest limit over [s0, s1].
   double minOver(double s0, double s1) const;
+  // The pointwise lower of this limit and other, sampled at both's arc lengths.
+  PathSpeedLimit lowerOf(const PathSpeedLimit& other) const;
 };
 
 }  // namespace carolo_teb_planner

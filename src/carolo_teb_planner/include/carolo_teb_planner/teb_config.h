@@ -55,6 +55,7 @@ struct TebConfig {
   // bounded by max_vel_x): slow for curvature and to stop by the plan's end (a goal) at acc_lim_x.
   double max_lateral_acc = 0.0;        // m/s^2, v^2 * curvature <= this; 0 = no lateral limit
   double curvature_window = 1.2;       // m of plan each curvature is fitted over
+  double control_delay = 0.0;          // s from the robot pose to the command acting; the band starts there
   double speed_profile_horizon = 6.0;  // m of the global plan ahead the profile looks at; 0 = off
 
   // Goal tolerance

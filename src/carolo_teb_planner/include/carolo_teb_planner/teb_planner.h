@@ -43,8 +43,12 @@ class TebPlanner {
   // The speed limit of the last plan() along the plan ahead of the robot (empty when off).
   const PathSpeedLimit& speedLimit() const { return speed_limit_; }
   // The profile for a request: along the global plan from its pose closest to the robot (distance 0) up to
-  // speed_profile_horizon, stopping at its end if that is the goal and free_goal_vel is off.
+  // speed_profile_horizon, stopping at its end if that is the goal and free_goal_vel is off; and no faster
+  // than the last band's own turns allow (bandSpeedLimit).
   PathSpeedLimit speedLimitFor(const PlanRequest& request) const;
+  // The curvature limits and braking along the last band from its pose closest to the robot, with the
+  // curvature from the band's headings; none without a band.
+  PathSpeedLimit bandSpeedLimit(const Pose2D& robot, const SpeedLimits& limits) const;
   void reset();
 
   // Building blocks, public for tests (band.h, band_optimizer.h, feasibility.h, obstacles.h with
