@@ -37,15 +37,17 @@ TebLocalPlannerROS:
   dt_ref: 0.3
   dt_hysteresis: 0.1
   # robot_drive names the robot config's drive section (carolo_description loads the config at /robot):
-  # its limits fill the ones unset here and bound the ones set. max_vel_x stays at the thesis's 0.7 m/s
-  # below the ArloBot's 1.2: at 0.9 one lap of obstacles_right reached a lane offset of 0.19 m (limit
-  # 0.2255 m), at 1.2 the band oscillates on straights (issue 14, README). Remove it to drive at the
-  # robot's top speed. The speed profile slows for bends and to stop by the goal (the end of the road seen).
+  # its limits fill the ones unset here and bound the ones set. max_vel_x is unset: the top speed is the
+  # robot's (the ArloBot's 1.2 m/s); set it to drive slower. The speed profile slows for bends and to stop
+  # by the goal (the end of the road seen).
   robot_drive: /robot/drive
-  max_vel_x: 0.7
   max_lateral_acc: 1.0
   curvature_window: 1.2
   speed_profile_horizon: 6.0
+  # From the pose a command is planned from to the robot moving on it: the drive's response 0.03 s
+  # (cmd_vel against the true turn rate in a bag), half a control period 0.05 s, the pose's age. Without
+  # it the robot weaved across its lane at 1.2 m/s; 0.15 weaved less, 0.10 least (issue 14, README).
+  control_delay: 0.1
   max_vel_x_backwards: 0.2
   max_vel_theta: 1.2
   acc_lim_x: 0.5

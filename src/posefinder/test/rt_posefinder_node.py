@@ -99,9 +99,10 @@ class PoseFinderNodeTest(unittest.TestCase):
 
     def test_goals_prediction_and_cancel(self) -> None:
         goals = self.wait_goals(6, 30.0)
-        self.check_ahead(goals[1:6], 4.0)
+        self.check_ahead(goals[1:6], rospy.get_param("/posefinder/GoalDist"))
         gaps = [b[0] - a[0] for a, b in zip(goals[1:5], goals[2:6], strict=True)]
-        self.assertAlmostEqual(sum(gaps) / len(gaps), 0.5, delta=0.1)  # rate 2 Hz
+        period = 1.0 / rospy.get_param("/posefinder/rate")
+        self.assertAlmostEqual(sum(gaps) / len(gaps), period, delta=0.2 * period)
         client = dynamic_reconfigure.client.Client("posefinder", timeout=10)
         client.update_configuration({"GoalDist": 2.5})
         n = len(self.goals)
@@ -131,10 +132,10 @@ class PoseFinderNodeTest(unittest.TestCase):
         t_back = rospy.get_time()
         goals = self.wait_goals(n + 4, 10.0)
         resumed = goals[n:n + 4]
-        self.assertLess(resumed[0][0] - t_back, 1.0)  # the next tick after the first road (0.5 s + 0.1 s)
+        self.assertLess(resumed[0][0] - t_back, 1.0)  # the next tick after the first road (one period + 0.1 s)
         self.check_ahead(resumed, 2.5)
         gaps = [b[0] - a[0] for a, b in zip(resumed[:-1], resumed[1:], strict=True)]
-        self.assertAlmostEqual(sum(gaps) / len(gaps), 0.5, delta=0.1)  # rate 2 Hz again
+        self.assertAlmostEqual(sum(gaps) / len(gaps), period, delta=0.2 * period)  # the rate again
         self.assertEqual(len(self.cancels), 1, "no cancel while the road is seen")
 
 
