@@ -46,9 +46,13 @@ def test_course_generator_arguments_and_cli() -> None:
     assert Course(3, "none").generator_args() == ["--seed", "3", "--obstacles", "0"]
     assert Course(3, "slalom").generator_args() == ["--seed", "3", "--slalom"]
     assert Course(4, "left").generator_args() == ["--seed", "4", "--lane", "left"]
+    assert Course(5, "right", ("--min-radius", "1.5")).generator_args() == ["--seed", "5", "--min-radius", "1.5",
+                                                                            "--lane", "right"]
     a = parse(["--speeds", "0.7", "1.2", "--seeds", "2-4"])
     assert a.speeds == [0.7, 1.2] and a.seed_list == [2, 3, 4] and a.laps == 2
     assert parse(["--laps", "3"]).laps == 3
+    assert parse(["--course-options", "--min-radius 1.5 --s-bends tight"]).course_option_list == (
+        "--min-radius", "1.5", "--s-bends", "tight")
     with pytest.raises(SystemExit):
         parse(["--laps", "0"])
     with pytest.raises(SystemExit):

@@ -28,6 +28,7 @@ from carolo_testing.session import free_port
 from std_msgs.msg import String
 
 from carolo_eval.feed import RUN_INFO, TRUTH, WINDOW
+from carolo_eval.latency import latency_from_bag
 from carolo_eval.metrics import EvalParams, ScenarioEvaluator, robot_width
 from carolo_eval.offline import truth_samples
 from carolo_eval.online import OnlineEvaluator
@@ -252,7 +253,8 @@ def run(a: argparse.Namespace) -> tuple[int, dict]:
                    "wall_duration_s": round(wall_run, 2), "bag": str(bag) if bag else None, "bag_closed": closed})
     if bag is not None and closed:
         in_bag = truth_samples(bag, ev.window)
-        result.update({"bag_truth_samples": in_bag, "bag_complete": in_bag == result["samples"]})
+        result.update({"bag_truth_samples": in_bag, "bag_complete": in_bag == result["samples"],
+                       "command_latency": latency_from_bag(bag, ev.window.start, ev.window.stop)})
     (a.out / "metrics.json").write_text(json.dumps(result, indent=2) + "\n")
     return (0 if status == "completed" else 3), result
 

@@ -3,6 +3,7 @@ table of what the robot achieves (lap time, free-drive score, departures, collis
 team sees where its robot's safe limit lies. The summary is free of ROS; `run` drives run_scenario.
 
     rosrun carolo_eval speed_sweep --speeds 0.7 0.9 1.1 1.2 --seeds 1-10 [--obstacles right] [--laps 2] [--rtf 1]
+        [--course-options "--min-radius 1.5 --s-bends tight --obstacles-in-curves"]
 
 The free-drive score counts the first 120 s: a shorter run scores only the distance it drove.
 """
@@ -10,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,9 +23,10 @@ OBSTACLE_MODES = ("none", "right", "left", "mixed", "slalom")
 class Course:
     seed: int
     obstacles: str
+    options: tuple[str, ...] = ()  # further random_scenario options (the harder courses)
 
     def generator_args(self) -> list[str]:
-        args = ["--seed", str(self.seed)]
+        args = ["--seed", str(self.seed), *self.options]
         if self.obstacles == "none":
             return args + ["--obstacles", "0"]
         if self.obstacles == "slalom":
@@ -109,7 +112,10 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
     ap.add_argument("--laps", type=int, default=2, help="laps per run (default 2: the free-drive score needs 120 s)")
     ap.add_argument("--rtf", type=float, default=1.0, help="real-time factor (default 1: the robot's rates)")
     ap.add_argument("--out", type=Path, default=None, help="directory of the runs (default: a temporary one)")
+    ap.add_argument("--course-options", default="", help="more random_scenario options, one string "
+                    "(e.g. \"--min-radius 1.5 --s-bends tight --obstacles-in-curves\")")
     a = ap.parse_args(argv)
+    a.course_option_list = tuple(shlex.split(a.course_options))
     try:
         a.seed_list = parse_seeds(a.seeds)
     except ValueError as e:
