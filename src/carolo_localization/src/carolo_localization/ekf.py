@@ -58,6 +58,11 @@ FORECAST_MAX_STEPS = 50
 # robot_localization clamps tiny measurement variances so S stays invertible.
 MIN_MEASUREMENT_VARIANCE = 1e-9
 
+_NO_COMMAND = (0.0,) * STATE_SIZE
+
+# The Jacobian entries that are dt: yaw from vyaw, vx from ax, vy from ay.
+_DT_ENTRIES = (np.array([YAW, VX, VY]), np.array([VYAW, AX, AY]))
+
 
 @dataclass
 class Measurement:
@@ -130,29 +135,32 @@ class PlanarEkf:
         self._jacobian = np.eye(STATE_SIZE)
 
     def predict(
-        self, dt: float, control_accel: np.ndarray | None = None, control_mask: np.ndarray | None = None
+        self,
+        dt: float,
+        control_accel: Sequence[float] | None = None,
+        control_mask: Sequence[bool] | None = None,
     ) -> None:
         """Advance by dt seconds; controlled variables get the control acceleration (robot_localization)."""
         s = self.state
+        # Plain floats for the scalar work; one array for the Jacobian (element-wise numpy access is slow).
+        x, y, yaw, vx, vy, vyaw, ax, ay = s.tolist()
         if control_accel is not None and control_mask is not None:
             if control_mask[VX]:
-                s[AX] = control_accel[VX]
+                ax = float(control_accel[VX])
             if control_mask[VY]:
-                s[AY] = control_accel[VY]
+                ay = float(control_accel[VY])
             if control_mask[VYAW]:
-                s[VYAW] += control_accel[VYAW] * dt
-        # Plain floats for the scalar work; one array for the Jacobian (element-wise numpy writes are slow).
-        x, y, yaw, vx, vy, vyaw, ax, ay = s.tolist()
+                vyaw += float(control_accel[VYAW]) * dt
         cy, sy = math.cos(yaw), math.sin(yaw)
         half_dt2 = 0.5 * dt * dt
         f = self._jacobian
-        f[X] = (1.0, 0.0, (-sy * vx - cy * vy) * dt + (-sy * ax - cy * ay) * half_dt2, cy * dt, -sy * dt, 0.0,
-                cy * half_dt2, -sy * half_dt2)  # fmt: skip
-        f[Y] = (0.0, 1.0, (cy * vx - sy * vy) * dt + (cy * ax - sy * ay) * half_dt2, sy * dt, cy * dt, 0.0,
-                sy * half_dt2, cy * half_dt2)  # fmt: skip
-        f[YAW, VYAW] = dt
-        f[VX, AX] = dt
-        f[VY, AY] = dt
+        f[:2] = (
+            (1.0, 0.0, (-sy * vx - cy * vy) * dt + (-sy * ax - cy * ay) * half_dt2, cy * dt, -sy * dt, 0.0,
+             cy * half_dt2, -sy * half_dt2),
+            (0.0, 1.0, (cy * vx - sy * vy) * dt + (cy * ax - sy * ay) * half_dt2, sy * dt, cy * dt, 0.0,
+             sy * half_dt2, cy * half_dt2),
+        )  # fmt: skip
+        f[_DT_ENTRIES] = dt
         s[:] = (
             x + (cy * vx - sy * vy) * dt + (cy * ax - sy * ay) * half_dt2,
             y + (sy * vx + cy * vy) * dt + (sy * ax + cy * ay) * half_dt2,
@@ -173,10 +181,9 @@ class PlanarEkf:
         if len(idx) == 1:
             return self._correct_scalar(m)
         r = np.array(m.covariance, dtype=float)
-        diag = np.abs(np.diagonal(r))
-        np.fill_diagonal(r, np.maximum(diag, MIN_MEASUREMENT_VARIANCE))
+        r.flat[:: len(idx) + 1] = np.maximum(np.abs(r.diagonal()), MIN_MEASUREMENT_VARIANCE)
         innovation = m.values - self.state[idx]
-        for k, i in enumerate(idx):
+        for k, i in enumerate(idx.tolist()):
             if i == YAW:
                 innovation[k] = wrap_angle(innovation[k])
         p = self.covariance
@@ -259,7 +266,15 @@ class LocalizationFilter:
         self._history: list[Measurement] = []
         self._snapshots: list[tuple[float, np.ndarray, np.ndarray]] = []
         self._control_stamps: list[float] = []
-        self._controls: list[np.ndarray] = []
+        self._controls: list[tuple[float, ...]] = []  # (vx, vy, vz, vroll, vpitch, vyaw, ...) by state index
+        # Per controlled variable (state index, acceleration limit, gain, deceleration limit, gain) as floats.
+        c = params.control
+        self._controlled = tuple(
+            (i, float(c.acceleration_limits[i]), float(c.acceleration_gains[i]),
+             float(c.deceleration_limits[i]), float(c.deceleration_gains[i]))
+            for i in (VX, VY, VYAW) if c.enabled[i]
+        )  # fmt: skip
+        self._control_mask = tuple(bool(e) for e in c.enabled)
         self._stamp_gaps: list[tuple[str, float]] = []
         self._period_by_source: dict[str, float] = {}
         self._stale_control_seconds = 0.0
@@ -292,11 +307,11 @@ class LocalizationFilter:
 
     def set_control(self, stamp: float, command: Sequence[float]) -> None:
         """A velocity command (vx, vy, vyaw) valid from `stamp` on."""
-        u = np.zeros(STATE_SIZE)
-        u[VX], u[VY], u[VYAW] = command
+        u = [0.0] * STATE_SIZE
+        u[VX], u[VY], u[VYAW] = (float(c) for c in command)
         i = bisect.bisect_right(self._control_stamps, stamp)
         self._control_stamps.insert(i, stamp)
-        self._controls.insert(i, u)
+        self._controls.insert(i, tuple(u))
 
     def silent_sources(self, now: float, timeout: float) -> list[tuple[str, float]]:
         """Sources that delivered before but nothing for `timeout` seconds: (source, silence)."""
@@ -307,8 +322,9 @@ class LocalizationFilter:
         """Fuse everything queued (oldest first); if nothing arrived for sensor_timeout, forecast to `now`."""
         report = CycleReport(stamp_gaps=self._stamp_gaps)
         self._stamp_gaps = []
-        pending = sorted(self._queue, key=lambda e: (e[0], e[1]))
-        self._queue.clear()
+        # (stamp, sequence, m): the sequence is unique, so tuple order is stamp, then arrival
+        pending, self._queue = self._queue, []
+        pending.sort()
         if pending and self.initialized and pending[0][0] < self.time:
             pending = self._handle_late(pending, report)
         for _, _, m in pending:
@@ -412,42 +428,32 @@ class LocalizationFilter:
         if dt <= 0.0:
             return
         if self.params.use_control:
-            accel = self._control_acceleration(t)
-            if self._command_stale(t) and abs(self.ekf.state[VX]) > MOVING_SPEED:
+            accel, stale = self._control_acceleration(t)
+            if stale and abs(float(self.ekf.state[VX])) > MOVING_SPEED:
                 self._stale_control_seconds += dt
-            self.ekf.predict(dt, accel, self.params.control.enabled)
+            self.ekf.predict(dt, accel, self._control_mask)
         else:
             self.ekf.predict(dt)
         self.time = t
 
-    def command_at(self, t: float) -> np.ndarray:
-        """The latest command issued at or before t, or zero if it is older than control_timeout."""
+    def command_at(self, t: float) -> tuple[tuple[float, ...], bool]:
+        """The latest command issued at or before t (by state index), or zero if it is older than
+        control_timeout; and whether it is such a timed-out one (commands were given, but too long ago)."""
         i = bisect.bisect_right(self._control_stamps, t) - 1
-        if i < 0 or t - self._control_stamps[i] >= self.params.control.timeout:
-            return np.zeros(STATE_SIZE)
-        return self._controls[i]
+        if i < 0:
+            return _NO_COMMAND, False
+        if t - self._control_stamps[i] >= self.params.control.timeout:
+            return _NO_COMMAND, True
+        return self._controls[i], False
 
-    def _command_stale(self, t: float) -> bool:
-        """Commands were given, but the latest at or before t is older than control_timeout."""
-        i = bisect.bisect_right(self._control_stamps, t) - 1
-        return i >= 0 and t - self._control_stamps[i] >= self.params.control.timeout
-
-    def _control_acceleration(self, t: float) -> np.ndarray:
-        c = self.params.control
-        u = self.command_at(t)
-        accel = np.zeros(STATE_SIZE)
-        state = self.ekf.state
-        for i in (VX, VY, VYAW):
-            if c.enabled[i]:
-                accel[i] = control_acceleration(
-                    state[i],
-                    u[i],
-                    c.acceleration_limits[i],
-                    c.acceleration_gains[i],
-                    c.deceleration_limits[i],
-                    c.deceleration_gains[i],
-                )
-        return accel
+    def _control_acceleration(self, t: float) -> tuple[list[float], bool]:
+        """The control term's acceleration by state index at t (plain floats), and command_at's stale flag."""
+        u, stale = self.command_at(t)
+        accel = [0.0] * STATE_SIZE
+        state = self.ekf.state.tolist()
+        for i, acc_limit, acc_gain, dec_limit, dec_gain in self._controlled:
+            accel[i] = control_acceleration(state[i], u[i], acc_limit, acc_gain, dec_limit, dec_gain)
+        return accel, stale
 
     def _prune(self) -> None:
         """Forget controls and history older than the horizon behind the filter (not the clock) time."""

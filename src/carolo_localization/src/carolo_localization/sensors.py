@@ -70,11 +70,12 @@ def _rotate_cov3(rotation: np.ndarray, cov9: Sequence[float]) -> np.ndarray:
     return _rotate_covariance(rotation, np.asarray(cov9, dtype=float).reshape(3, 3))
 
 
-def _rotated_variance(rotation: np.ndarray, cov9: Sequence[float], row: int) -> float:
-    """(R C R^T)[row, row] of a 3x3 covariance; the general path when an entry is not finite."""
+def _row_variance(rotation: np.ndarray, r: Sequence[float], cov9: Sequence[float], row: int) -> float:
+    """(R C R^T)[row, row] of a 3x3 covariance, with R's row `row` given as floats (r); the general path
+    when an entry is not finite."""
     if not math.isfinite(sum(cov9)):
         return float(_rotate_cov3(rotation, cov9)[row, row])
-    r0, r1, r2 = (float(v) for v in rotation[row])
+    r0, r1, r2 = r
     c = cov9
     return (
         r0 * (r0 * c[0] + r1 * c[1] + r2 * c[2])
@@ -85,15 +86,18 @@ def _rotated_variance(rotation: np.ndarray, cov9: Sequence[float], row: int) -> 
 
 def _quat_matrix(q: Sequence[float]) -> np.ndarray:
     """quat_to_matrix of a valid quaternion (x, y, z, w) without scipy (normalised like it)."""
+    return np.array(_quat_rows(q))
+
+
+def _quat_rows(q: Sequence[float]) -> tuple[tuple[float, float, float], ...]:
+    """_quat_matrix's rows as float tuples."""
     x, y, z, w = (float(c) for c in q)
     n = math.sqrt(x * x + y * y + z * z + w * w)
     x, y, z, w = x / n, y / n, z / n, w / n
-    return np.array(
-        [
-            [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - z * w), 2.0 * (x * z + y * w)],
-            [2.0 * (x * y + z * w), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - x * w)],
-            [2.0 * (x * z - y * w), 2.0 * (y * z + x * w), 1.0 - 2.0 * (x * x + y * y)],
-        ]
+    return (
+        (1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - z * w), 2.0 * (x * z + y * w)),
+        (2.0 * (x * y + z * w), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - x * w)),
+        (2.0 * (x * z - y * w), 2.0 * (y * z + x * w), 1.0 - 2.0 * (x * x + y * y)),
     )
 
 
@@ -106,6 +110,10 @@ def _matrix_yaw(rotation: np.ndarray) -> float:
     if 1.0 - abs(float(rotation[2, 0])) < _GIMBAL_MARGIN:
         return matrix_to_yaw(rotation)
     return math.atan2(float(rotation[1, 0]), float(rotation[0, 0]))
+
+
+def _dot3(a: Sequence[float], b: Sequence[float]) -> float:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 def _rotate_covariance(rotation: np.ndarray, cov: np.ndarray) -> np.ndarray:
@@ -195,6 +203,9 @@ class OdometryConverter:
         self._previous_pose: tuple[float, tuple[float, float, float], np.ndarray] | None = None
         self._pose_fields = config.fused(0, 1, 5)
         self._twist_fields = config.fused(6, 7, 11)
+        # Rows of the 6x6 twist (vx vy vz wx wy wz) that the fused fields are, and their state indices.
+        self._twist_rows = np.array([_TWIST_FIELDS[rl][1] for rl in self._twist_fields]) if self._twist_fields else None
+        self._twist_state = np.array([_TWIST_FIELDS[rl][0] for rl in self._twist_fields])
         # The twist transforms of the last resolved frame (the resolver returns the same pose object).
         self._twist_frame: tuple[object, np.ndarray, np.ndarray] | None = None
 
@@ -323,6 +334,11 @@ class OdometryConverter:
             return
         transform, rot6 = self._twist_transforms(frame)
         raw = np.array([*linear, *angular], dtype=float)
+        if self._twist_rows is not None and math.isfinite(raw.sum()) and math.isfinite(sum(twist_covariance)):
+            m = self._finite_twist(stamp, transform, rot6, raw, twist_covariance)
+            if m is not None:
+                out.measurements.append(m)
+                return
         moved = _transform_finite(transform, raw)
         velocity, omega = moved[:3], moved[3:]
         cov = _rotate_covariance(rot6, np.asarray(twist_covariance, dtype=float).reshape(6, 6))
@@ -340,6 +356,22 @@ class OdometryConverter:
         if m is not None:
             out.measurements.append(m)
 
+
+    def _finite_twist(
+        self, stamp: float, transform: np.ndarray, rot6: np.ndarray, raw: np.ndarray, twist_covariance: Sequence[float]
+    ) -> Measurement | None:
+        """The twist measurement when every input is finite (the usual case: the general path's arithmetic
+        without its per-field bookkeeping); None if a result is not finite (the general path reports it)."""
+        rows = self._twist_rows
+        values = (transform @ raw)[rows]
+        cov = rot6 @ np.asarray(twist_covariance, dtype=float).reshape(6, 6) @ rot6.T
+        sub = cov[rows][:, rows]
+        if not (np.isfinite(values).all() and np.isfinite(sub).all()):
+            return None
+        name = self.config.name
+        return Measurement(
+            stamp, f"{name} twist", self._twist_state, values, sub, self.config.twist_rejection_threshold
+        )
 
     def _twist_transforms(self, frame: tuple[np.ndarray, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
         """The 6x6 twist transform and the 6x6 rotation of a frame pose, kept for the next message."""
@@ -361,13 +393,28 @@ class OdometryConverter:
 
 
 class ImuConverter:
-    """sensor_msgs/Imu in its own frame: yaw (orientation), yaw rate and planar linear acceleration."""
+    """sensor_msgs/Imu in its own frame: yaw (orientation), yaw rate and planar linear acceleration.
+
+    Yaw and yaw rate, the fields the deployed configuration fuses at the IMU's rate, are computed in
+    plain floats from the rows of the mount rotation they need (numpy's per-call cost on 3-vectors is
+    many times the arithmetic); gimbal lock and non-finite input take the matrix path.
+    """
 
     def __init__(self, config: SensorConfig, frames: FrameResolver) -> None:
         self.config = config
         self.frames = frames
         self._first_yaw: float | None = None
         self._previous_yaw: tuple[float, float, float] | None = None
+        # The mount rotation's rows as floats, for the last resolved frame (the resolver returns the same object).
+        self._mount_rows: tuple[object, tuple[tuple[float, float, float], ...]] | None = None
+        self._accel_fields = config.fused(12, 13)
+
+    def _rows(self, frame: tuple[np.ndarray, np.ndarray]) -> tuple[tuple[float, float, float], ...]:
+        cached = self._mount_rows
+        if cached is None or cached[0] is not frame:
+            cached = (frame, tuple(tuple(row) for row in frame[0].tolist()))
+            self._mount_rows = cached
+        return cached[1]
 
     def convert(
         self,
@@ -393,34 +440,37 @@ class ImuConverter:
             )
             return out
         mount = frame[0]  # rotation of the IMU frame in the base frame
+        rows = self._rows(frame)
         mask = self.config.mask
         # orientation_covariance[0] == -1 is the sensor_msgs/Imu convention for "no orientation".
         has_orientation = orientation_covariance[0] != -1.0
-        world_imu = _quat_matrix(orientation) if _valid_quaternion(orientation) else None
+        world_imu = _quat_rows(orientation) if _valid_quaternion(orientation) else None
         if mask[5] and has_orientation:
-            self._orientation(stamp, world_imu, mount, orientation_covariance, out)
+            self._orientation(stamp, world_imu, mount, rows, orientation_covariance, out)
         if mask[11] and angular_velocity_covariance[0] != -1.0:
-            omega = _transform_finite(mount, np.asarray(angular_velocity, dtype=float))
+            if all(math.isfinite(c) for c in angular_velocity):
+                yaw_rate = _dot3(rows[2], angular_velocity)
+            else:
+                yaw_rate = float(_transform_finite(mount, np.asarray(angular_velocity, dtype=float))[2])
             m = _scalar_measurement(
                 f"{name} twist",
                 stamp,
                 11,
-                float(omega[2]),
-                _rotated_variance(mount, angular_velocity_covariance, 2),
+                yaw_rate,
+                _row_variance(mount, rows[2], angular_velocity_covariance, 2),
                 self.config.twist_rejection_threshold,
                 out.problems,
             )
             if m is not None:
                 out.measurements.append(m)
-        accel_fields = self.config.fused(12, 13)
-        if accel_fields and linear_acceleration_covariance[0] != -1.0:
+        if self._accel_fields and linear_acceleration_covariance[0] != -1.0:
             self._acceleration(
                 stamp,
-                world_imu,
+                None if world_imu is None else np.array(world_imu),
                 mount,
                 linear_acceleration,
                 linear_acceleration_covariance,
-                accel_fields,
+                self._accel_fields,
                 out,
             )
         return out
@@ -428,14 +478,15 @@ class ImuConverter:
     def _orientation(
         self,
         stamp: float,
-        world_imu: np.ndarray | None,
+        world_imu: tuple[tuple[float, float, float], ...] | None,
         mount: np.ndarray,
+        rows: tuple[tuple[float, float, float], ...],
         covariance: Sequence[float],
         out: Conversion,
     ) -> None:
         name = self.config.name
-        yaw = _matrix_yaw(world_imu @ mount.T) if world_imu is not None else math.nan
-        var = _rotated_variance(mount, covariance, 2)
+        yaw = _base_yaw(world_imu, mount, rows[0]) if world_imu is not None else math.nan
+        var = _row_variance(mount, rows[2], covariance, 2)
         if self.config.relative and math.isfinite(yaw):
             if self._first_yaw is None:
                 self._first_yaw = yaw
@@ -502,6 +553,17 @@ class ImuConverter:
         )
         if m is not None:
             out.measurements.append(m)
+
+
+def _base_yaw(
+    world_imu: tuple[tuple[float, float, float], ...], mount: np.ndarray, mount_row0: Sequence[float]
+) -> float:
+    """_matrix_yaw(R_world_imu R_mount^T): its first column is R_world_imu's rows dotted with the mount's
+    first row; the whole product only at gimbal lock."""
+    r20 = _dot3(world_imu[2], mount_row0)
+    if 1.0 - abs(r20) < _GIMBAL_MARGIN:
+        return matrix_to_yaw(np.array(world_imu) @ mount.T)
+    return math.atan2(_dot3(world_imu[1], mount_row0), _dot3(world_imu[0], mount_row0))
 
 
 def _skew(v: np.ndarray) -> np.ndarray:
