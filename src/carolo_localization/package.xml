@@ -21,6 +21,7 @@
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-yaml</test_depend>
+  <test_depend>python3-scipy</test_depend>
   <test_depend>carolo_testing</test_depend>
   <!-- The tests and the benchmark also load carolo_bringup/config/ekf.yaml (the deployed
        configuration) by path; not declared: carolo_bringup depends on this package. The odometry

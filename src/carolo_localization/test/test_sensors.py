@@ -6,8 +6,10 @@ import math
 
 import numpy as np
 import pytest
+from carolo_course.geometry import matrix_to_yaw, quat_to_matrix
 from carolo_localization.ekf import AX, AY, VX, VY, VYAW, YAW, X, Y
 from carolo_localization.sensors import GRAVITY, ImuConverter, OdometryConverter, SensorConfig
+from scipy.spatial.transform import Rotation
 
 
 def mask(*names: str) -> list[bool]:
@@ -225,3 +227,63 @@ def _matrix_to_quaternion(r: np.ndarray) -> tuple[float, float, float, float]:
         axis = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]]) / (2 * math.sin(angle))
     x, y, z, w = quat_axis(axis, angle)
     return w, x, y, z
+
+
+def random_rotation(rng: np.random.Generator) -> np.ndarray:
+    return quat_to_matrix(rng.normal(size=4))
+
+
+def test_imu_float_path_matches_the_rotation_matrices() -> None:
+    """Yaw, yaw rate and their variances for random mounts and orientations against R_world_imu R_mountᵀ,
+    R ω and R C Rᵀ built with scipy (carolo_course); near gimbal lock and with a NaN rate too."""
+    rng = np.random.default_rng(8)
+    config = SensorConfig("imu0", "imu/data", mask("yaw", "vyaw"))
+    for k in range(300):
+        mount = random_rotation(rng)
+        conv = ImuConverter(config, frames({"imu_link": (mount, rng.normal(size=3))}))
+        if k % 50 == 0:  # the base frame pitched by 90° (gimbal lock): R_world_imu = R_y(90°) R_mount
+            world_imu = quat_to_matrix(quat_axis(np.array([0.0, 1.0, 0.0]), math.pi / 2)) @ mount
+            q = Rotation.from_matrix(world_imu).as_quat()
+        else:
+            q = rng.normal(size=4)
+        omega = rng.normal(size=3)
+        if k % 7 == 0:
+            omega[k % 3] = math.nan
+        a = rng.normal(size=(3, 3))
+        cov = a @ a.T
+        out = conv.convert(1.0, "imu_link", tuple(q), list(cov.ravel()), tuple(omega), list(cov.ravel()),
+                           (0, 0, 0), [0.0] * 9)  # fmt: skip
+        by_index = {int(m.indices[0]): m for m in out.measurements}
+        yaw_m = by_index[YAW]
+        assert yaw_m.values[0] == pytest.approx(matrix_to_yaw(quat_to_matrix(q) @ mount.T), abs=1e-12)
+        expected_cov = mount @ cov @ mount.T
+        assert yaw_m.covariance[0, 0] == pytest.approx(expected_cov[2, 2], rel=1e-12)
+        rate = (mount @ np.nan_to_num(omega))[2]
+        if np.isfinite(omega).all():
+            assert by_index[VYAW].values[0] == pytest.approx(rate, abs=1e-12)
+            assert by_index[VYAW].covariance[0, 0] == pytest.approx(expected_cov[2, 2], rel=1e-12)
+        else:  # the NaN component feeds the yaw rate of a random mount: dropped, named
+            assert VYAW not in by_index and "vyaw = nan" in out.problems[0].text
+
+
+def test_odometry_twist_path_matches_the_rigid_body_formula() -> None:
+    """Random frames with a lever arm: v_base = R v + [r]× R ω, ω_base = R ω and R₆ C R₆ᵀ, the fused block."""
+    rng = np.random.default_rng(9)
+    for fields in (("vx", "vy", "vyaw"), ("vx", "vyaw"), ("vy",)):
+        config = SensorConfig("odom0", "t", mask(*fields))
+        for _ in range(50):
+            rotation, lever = random_rotation(rng), rng.normal(size=3)
+            conv = OdometryConverter(config, "odom", frames({"wheel": (rotation, lever)}))
+            v, w = rng.normal(size=3), rng.normal(size=3)
+            a = rng.normal(size=(6, 6))
+            cov = a @ a.T
+            out = conv.convert(1.0, "odom", "wheel", (0, 0, 0), quat_yaw(0), COV6, tuple(v), tuple(w),
+                               list(cov.ravel()))  # fmt: skip
+            (m,) = out.measurements
+            skew = np.array([[0.0, -lever[2], lever[1]], [lever[2], 0.0, -lever[0]], [-lever[1], lever[0], 0.0]])
+            twist_base = np.concatenate([rotation @ v + skew @ rotation @ w, rotation @ w])
+            rot6 = np.kron(np.eye(2), rotation)
+            rows = [{"vx": 0, "vy": 1, "vyaw": 5}[f] for f in fields]
+            assert list(m.indices) == [{"vx": VX, "vy": VY, "vyaw": VYAW}[f] for f in fields]
+            np.testing.assert_allclose(m.values, twist_base[rows], atol=1e-12)
+            np.testing.assert_allclose(m.covariance, (rot6 @ cov @ rot6.T)[np.ix_(rows, rows)], atol=1e-12)
