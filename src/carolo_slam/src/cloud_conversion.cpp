@@ -45,7 +45,7 @@ std::string findField(const sensor_msgs::PointCloud2& cloud, const std::string& 
 }  // namespace
 
 CloudPoints extractPoints(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& target_from_cloud,
-                          double min_z, double max_z) {
+                          double min_z, double max_z, double marking_max_z) {
   CloudPoints out;
   const uint64_t num_points = static_cast<uint64_t>(cloud.width) * cloud.height;
   if (num_points == 0) {
@@ -84,7 +84,7 @@ CloudPoints extractPoints(const sensor_msgs::PointCloud2& cloud, const Eigen::Is
         ++out.outside_z_points;
         continue;
       }
-      out.points.emplace_back(q.x(), q.y());
+      (q.z() <= marking_max_z ? out.markings : out.points).emplace_back(q.x(), q.y());
     }
   }
   return out;

@@ -18,6 +18,20 @@ std::vector<Eigen::Vector2d> transformPoints(const Pose2D& pose, const std::vect
   return out;
 }
 
+std::vector<Eigen::Vector2d> concatenate(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  std::vector<Eigen::Vector2d> out = a;
+  out.insert(out.end(), b.begin(), b.end());
+  return out;
+}
+
+std::vector<Eigen::Vector2d> thinEvenly(const std::vector<Eigen::Vector2d>& points, size_t count) {
+  if (points.size() <= count) return points;
+  std::vector<Eigen::Vector2d> thinned;
+  const double step = static_cast<double>(points.size()) / static_cast<double>(std::max<size_t>(1, count));
+  for (size_t i = 0; i < count; ++i) thinned.push_back(points[static_cast<size_t>(i * step)]);
+  return thinned;
+}
+
 // Growth of the position variance per scan while the prior is kept (m^2, rad^2), capped at kMaxVariance.
 constexpr double kPriorVarianceGrowth = 4e-4;
 constexpr double kMaxVariance = 1.0;
@@ -31,8 +45,8 @@ GraphSlam::GraphSlam(const SlamOptions& options)
       refinement_matcher_([&] {
         // Refining a correlative match: the search result is the only prior, held loosely.
         CeresMatcherOptions refine = options.ceres_scan_matcher;
-        refine.translation_weight *= 0.1;
-        refine.rotation_weight *= 0.1;
+        refine.translation_weight = options.loose_translation_weight;
+        refine.rotation_weight = options.loose_rotation_weight;
         return refine;
       }()),
       correlative_matcher_(options.constraint_builder) {}
@@ -51,6 +65,21 @@ void GraphSlam::resetOdometry() {
   std::lock_guard<std::mutex> lock(mutex_);
   last_odometry_node_ = -1;
   have_last_node_ = false;
+  have_frontend_pose_ = false;
+}
+
+double GraphSlam::odometryScale() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return odometry_scale_;
+}
+
+Pose2D GraphSlam::predictPose(const Pose2D& odom_pose) const {
+  if (!have_frontend_pose_) return mapToOdom() * odom_pose;
+  // Only the translation is scaled: the heading comes from the gyro, whose error is not a wheel's scale.
+  Pose2D delta = frontend_odom_.inverse() * odom_pose;
+  delta.x *= odometry_scale_;
+  delta.y *= odometry_scale_;
+  return frontend_pose_ * delta;
 }
 
 void GraphSlam::setInitialPose(const Pose2D& map_pose) {
@@ -101,6 +130,40 @@ std::vector<Eigen::Vector2d> GraphSlam::rangeFilter(const std::vector<Eigen::Vec
     if (std::isfinite(r2) && r2 >= min2 && r2 <= max2) kept.push_back(p);
   }
   return kept;
+}
+
+GraphSlam::MatchingPoints GraphSlam::matchingPoints(const std::vector<Eigen::Vector2d>& obstacles,
+                                                    const std::vector<Eigen::Vector2d>& markings) const {
+  const size_t max_points = static_cast<size_t>(options_.max_matching_points);
+  MatchingPoints out{voxelFilter(obstacles, options_.voxel_filter_size, 0),
+                     voxelFilter(markings, options_.voxel_filter_size, 0)};
+  const size_t total = out.obstacles.size() + out.markings.size();
+  if (total > max_points) {
+    // Both kinds keep their share of the budget.
+    const size_t marking_share = max_points * out.markings.size() / total;
+    out.markings = thinEvenly(out.markings, marking_share);
+    out.obstacles = thinEvenly(out.obstacles, max_points - marking_share);
+  }
+  return out;
+}
+
+std::vector<Eigen::Vector2d> GraphSlam::knownAreaPoints(const SubmapGrid& grid, const Pose2D& in_submap,
+                                                        const MatchingPoints& points, double margin) {
+  std::vector<Eigen::Vector2d> known;
+  known.reserve(points.obstacles.size() + points.markings.size());
+  // The test point is pushed outwards by the margin: the far edge of the observed area is itself made of noisy
+  // points, and keeping only the points whose noise pulls them inside it biases the match backwards.
+  const auto pushed = [&](const Eigen::Vector2d& p) {
+    const double range = p.norm();
+    return in_submap * (range > 0.0 ? Eigen::Vector2d(p * (1.0 + margin / range)) : p);
+  };
+  for (const auto& p : points.obstacles) {
+    if (grid.observed(pushed(p))) known.push_back(p);
+  }
+  for (const auto& p : points.markings) {
+    if (grid.markingObserved(pushed(p))) known.push_back(p);
+  }
+  return known;
 }
 
 int GraphSlam::createSubmap(const Pose2D& pose) {
@@ -196,6 +259,46 @@ bool GraphSlam::relocalize(int submap_index, const std::vector<Eigen::Vector2d>&
   return true;
 }
 
+void GraphSlam::matchRecentFinishedSubmaps(int node_index, const MatchingPoints& all_points) {
+  MatchingPoints matching_points = all_points;
+  if (!options_.finished_submap_markings) matching_points.markings.clear();
+  const Pose2D node_pose = nodes_[node_index].pose;
+  int matched = 0;
+  for (int s = static_cast<int>(submaps_.size()) - 1; s >= 0 && matched < options_.finished_submap_matches; --s) {
+    const Submap& submap = submaps_[s];
+    if (!submap.finished || submap.nodes.empty()) continue;
+    if (node_index - submap.nodes.back() < options_.finished_submap_min_gap) continue;
+    // Only this lap's recent submaps: older ones are the loop closer's.
+    if (node_index - submap.nodes.back() > 2 * options_.num_range_data) break;
+    const Pose2D start = submap.pose.inverse() * node_pose;
+    const std::vector<Eigen::Vector2d> inside =
+        knownAreaPoints(*submap.grid, start, matching_points, options_.observed_margin);
+    const size_t total = matching_points.obstacles.size() + matching_points.markings.size();
+    if (inside.size() <
+        std::max<size_t>(options_.finished_submap_min_points, options_.finished_submap_min_overlap * total))
+      continue;
+    const MatchResult match = refinement_matcher_.match(submap.grid->likelihood(), inside, start, start);
+    if (match.score < options_.min_match_score || match.degeneracy < options_.finished_submap_min_degeneracy ||
+        translationDistance(match.pose, start) > options_.max_correction_distance ||
+        angleDistance(match.pose, start) > options_.max_correction_angle)
+      continue;
+    ++matched;
+    if (options_.scale_calibration_gain <= 0.0) continue;
+    double mean_path = 0.0;
+    for (int n : submap.nodes) mean_path += nodes_[n].path;
+    const double lever = nodes_[node_index].path - mean_path / submap.nodes.size();
+    if (lever < options_.scale_calibration_min_lever) continue;
+    const double along = (start.inverse() * match.pose).x;
+    // One match says little (a centimetre of noise over a metre or two of lever): its word is capped, so that a
+    // wrong match among few points cannot throw the scale off.
+    const double innovation = std::clamp(along / lever, -options_.scale_calibration_max_innovation,
+                                         options_.scale_calibration_max_innovation);
+    constexpr double kMaxScaleError = 0.2;
+    odometry_scale_ = std::clamp(odometry_scale_ * (1.0 + options_.scale_calibration_gain * innovation),
+                                 1.0 - kMaxScaleError, 1.0 + kMaxScaleError);
+  }
+}
+
 bool GraphSlam::searchLoopClosures(int node_index, const std::vector<Eigen::Vector2d>& points, int* closed_submap,
                                    Pose2D* closed_pose) {
   const Node& node = nodes_[node_index];
@@ -264,10 +367,13 @@ void GraphSlam::addConstraint(Constraint::Kind kind, int from, int to, const Pos
   constraints_.push_back(constraint);
 }
 
-int GraphSlam::addNode(double stamp, const Pose2D& pose, const Pose2D& odom,
-                       const std::vector<Eigen::Vector2d>& points) {
+int GraphSlam::addNode(double stamp, const Pose2D& pose, const Pose2D& odom, const std::vector<Eigen::Vector2d>& points,
+                       const std::vector<Eigen::Vector2d>& markings) {
   const int id = static_cast<int>(nodes_.size());
-  nodes_.push_back({pose, odom, stamp, {}});
+  nodes_.push_back({pose, odom, stamp, {}, {}, {}});
+  for (const auto& p : points) nodes_.back().points.push_back(p.cast<float>());
+  for (const auto& p : markings) nodes_.back().markings.push_back(p.cast<float>());
+  if (id > 0) nodes_[id].path = nodes_[id - 1].path + translationDistance(nodes_[id - 1].pose, pose);
   if (last_odometry_node_ >= 0) {
     addConstraint(Constraint::Kind::kOdometry, last_odometry_node_, id,
                   nodes_[last_odometry_node_].odom.inverse() * odom);
@@ -285,7 +391,8 @@ int GraphSlam::addNode(double stamp, const Pose2D& pose, const Pose2D& odom,
   for (int s : active_submaps_) {
     Submap& submap = submaps_[s];
     const Pose2D in_submap = submap.pose.inverse() * pose;
-    submap.grid->insert(transformPoints(in_submap, points), in_submap.translation());
+    submap.grid->insert(transformPoints(in_submap, points), in_submap.translation(),
+                        transformPoints(in_submap, markings));
     ++submap.num_inserted;
     submap.nodes.push_back(id);
     nodes_[id].submaps.push_back(s);
@@ -303,22 +410,26 @@ int GraphSlam::addNode(double stamp, const Pose2D& pose, const Pose2D& odom,
   return id;
 }
 
-ScanResult GraphSlam::addScan(double stamp, const Pose2D& odom_pose, const std::vector<Eigen::Vector2d>& raw_points) {
+ScanResult GraphSlam::addScan(double stamp, const Pose2D& odom_pose, const std::vector<Eigen::Vector2d>& raw_points,
+                              const std::vector<Eigen::Vector2d>& raw_markings) {
   std::lock_guard<std::mutex> lock(mutex_);
   ScanResult result;
-  const std::vector<Eigen::Vector2d> points = rangeFilter(raw_points);
+  const std::vector<Eigen::Vector2d> obstacles = rangeFilter(raw_points);
+  const std::vector<Eigen::Vector2d> markings = rangeFilter(raw_markings);
+  // Both kinds together for the correlative search (loop closure, relocalisation) and the map.
+  const std::vector<Eigen::Vector2d> points = concatenate(obstacles, markings);
   result.num_points = static_cast<int>(points.size());
   if (have_initial_pose_) {
     setMapToOdom(initial_pose_ * odom_pose.inverse());
+    have_frontend_pose_ = false;
     have_initial_pose_ = false;
     relocalize_next_ = true;
     relocalize_attempts_left_ = std::max(1, options_.relocalize_after_poor_scans);
   }
-  const Pose2D prior = mapToOdom() * odom_pose;
+  const Pose2D prior = predictPose(odom_pose);
   Pose2D pose = prior;
   const bool enough_points = result.num_points >= options_.min_matching_points;
-  const std::vector<Eigen::Vector2d> matching_points =
-      voxelFilter(points, options_.voxel_filter_size, options_.max_matching_points);
+  const MatchingPoints matching_points = matchingPoints(obstacles, markings);
 
   int target = -1;
   if (mode_ == SlamMode::kLocalization) {
@@ -362,16 +473,8 @@ ScanResult GraphSlam::addScan(double stamp, const Pose2D& odom_pose, const std::
     }
     const Pose2D start = submap.pose.inverse() * pose;
     // Only points where the submap has looked before (see SubmapGrid::observed).
-    std::vector<Eigen::Vector2d> known_area_points;
-    known_area_points.reserve(matching_points.size());
-    // The test point is pushed outwards by observed_margin: the far edge of the observed area is itself made of
-    // noisy points, and keeping only the points whose noise pulls them inside it biases the match backwards.
-    for (const auto& p : matching_points) {
-      const double range = p.norm();
-      if (range > 0.0 && submap.grid->observed(start * (p * (1.0 + options_.observed_margin / range)))) {
-        known_area_points.push_back(p);
-      }
-    }
+    const std::vector<Eigen::Vector2d> known_area_points =
+        knownAreaPoints(*submap.grid, start, matching_points, options_.observed_margin);
     const MatchResult match = known_area_points.size() >= static_cast<size_t>(options_.min_matching_points)
                                   ? tracking_matcher_.match(submap.grid->likelihood(), known_area_points, start, start)
                                   : MatchResult();
@@ -418,7 +521,8 @@ ScanResult GraphSlam::addScan(double stamp, const Pose2D& odom_pose, const std::
         angleDistance(odom_pose, last_node_odom_) >= options_.motion_filter_max_angle - kTolerance ||
         stamp - last_node_stamp_ >= options_.motion_filter_max_time;
     if (moved && enough_points) {
-      const int node = addNode(stamp, pose, odom_pose, points);
+      const int node = addNode(stamp, pose, odom_pose, obstacles, markings);
+      if (options_.finished_submap_matches > 0) matchRecentFinishedSubmaps(node, matching_points);
       have_last_node_ = true;
       last_node_odom_ = odom_pose;
       last_node_stamp_ = stamp;
@@ -443,6 +547,9 @@ ScanResult GraphSlam::addScan(double stamp, const Pose2D& odom_pose, const std::
       }
     }
   }
+  frontend_pose_ = pose;
+  frontend_odom_ = odom_pose;
+  have_frontend_pose_ = true;
   result.pose = pose;
   result.covariance = last_covariance_;
   result.mode = mode_;
@@ -464,6 +571,7 @@ OptimizationSummary GraphSlam::runOptimization() {
     for (const auto& s : submaps_) problem.submap_poses.push_back(s.pose);
     for (const auto& n : nodes_) problem.node_poses.push_back(n.pose);
     problem.constraints = constraints_;
+    problem.odometry_scale = odometry_scale_;
   }
   const std::vector<Pose2D> before_submaps = problem.submap_poses;
   const OptimizationSummary summary = optimizePoseGraph(options_.optimization, &problem);
@@ -472,6 +580,9 @@ OptimizationSummary GraphSlam::runOptimization() {
   // Submaps and nodes added while the solver ran move with the newest optimised submap.
   const Pose2D late_correction = problem.submap_poses.back() * before_submaps.back().inverse();
   const Pose2D reference_before = reference_submap_ >= 0 ? submaps_[reference_submap_].pose : Pose2D();
+  std::vector<Pose2D> submaps_before, nodes_before;
+  for (const auto& s : submaps_) submaps_before.push_back(s.pose);
+  for (const auto& n : nodes_) nodes_before.push_back(n.pose);
   for (size_t i = 0; i < submaps_.size(); ++i) {
     submaps_[i].pose = i < num_submaps ? problem.submap_poses[i] : late_correction * submaps_[i].pose;
   }
@@ -482,11 +593,54 @@ OptimizationSummary GraphSlam::runOptimization() {
     // The frontend's pose is relative to its reference submap: it moves with it.
     const Pose2D correction = submaps_[reference_submap_].pose * reference_before.inverse();
     setMapToOdom(correction * mapToOdom());
+    frontend_pose_ = correction * frontend_pose_;
   }
+  if (options_.optimization.estimate_odometry_scale) odometry_scale_ = problem.odometry_scale;
+  rebuildMovedSubmaps(submaps_before, nodes_before);
   ++num_optimizations_;
   ++map_version_;
   last_optimization_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return summary;
+}
+
+void GraphSlam::rebuildMovedSubmaps(const std::vector<Pose2D>& submaps_before,
+                                    const std::vector<Pose2D>& nodes_before) {
+  for (size_t s = 0; s < submaps_.size(); ++s) {
+    const Submap& submap = submaps_[s];
+    if (!submap.grid || submap.nodes.empty()) continue;
+    bool moved = false;
+    for (int n : submap.nodes) {
+      const Pose2D before = submaps_before[s].inverse() * nodes_before[n];
+      const Pose2D after = submap.pose.inverse() * nodes_[n].pose;
+      moved |= translationDistance(before, after) > options_.submap_rebuild_tolerance ||
+               angleDistance(before, after) > options_.submap_rebuild_tolerance;
+    }
+    if (moved) rebuildSubmap(static_cast<int>(s));
+  }
+}
+
+void GraphSlam::rebuildSubmap(int index) {
+  Submap& submap = submaps_[index];
+  submap.grid = std::make_unique<SubmapGrid>(options_.resolution, options_.likelihood_sigma);
+  const auto placed = [](const Pose2D& pose, const std::vector<Eigen::Vector2f>& points) {
+    std::vector<Eigen::Vector2d> out;
+    out.reserve(points.size());
+    for (const auto& p : points) out.push_back(pose * p.cast<double>());
+    return out;
+  };
+  for (int n : submap.nodes) {
+    const Pose2D in_submap = submap.pose.inverse() * nodes_[n].pose;
+    submap.grid->insert(placed(in_submap, nodes_[n].points), in_submap.translation(),
+                        placed(in_submap, nodes_[n].markings));
+  }
+  if (submap.finished) finishSubmap(index);
+  // The insertion constraints say where the submap's content was inserted: that is now the optimised arrangement.
+  // Left at the first guess they would pull the next optimisation back to it (and hold the odometry scale there).
+  for (auto& c : constraints_) {
+    if (c.kind == Constraint::Kind::kIntraSubmap && c.from == index) {
+      c.relative = submap.pose.inverse() * nodes_[c.to].pose;
+    }
+  }
 }
 
 OccupancyMap GraphSlam::buildMap() const {
@@ -543,6 +697,8 @@ SlamStats GraphSlam::stats() const {
   stats.num_optimizations = num_optimizations_;
   stats.last_optimization_ms = last_optimization_ms_;
   for (const auto& s : submaps_) stats.grid_memory_bytes += s.grid->memoryBytes();
+  for (const auto& n : nodes_)
+    stats.grid_memory_bytes += (n.points.capacity() + n.markings.capacity()) * sizeof(Eigen::Vector2f);
   stats.mode = mode_;
   return stats;
 }

@@ -33,6 +33,10 @@ SlamOptions readOptions(const ros::NodeHandle& pnh) {
   ceres.rotation_weight = readInRange(pnh, "ceres_scan_matcher/rotation_weight", ceres.rotation_weight, 0.0, 1e6);
   ceres.max_num_iterations =
       readInRange(pnh, "ceres_scan_matcher/max_num_iterations", ceres.max_num_iterations, 1, 1000);
+  o.loose_translation_weight =
+      readInRange(pnh, "ceres_scan_matcher/loose_translation_weight", o.loose_translation_weight, 0.0, 1e6);
+  o.loose_rotation_weight =
+      readInRange(pnh, "ceres_scan_matcher/loose_rotation_weight", o.loose_rotation_weight, 0.0, 1e6);
   o.min_match_score = readInRange(pnh, "min_match_score", o.min_match_score, 0.0, 1.0);
   o.max_correction_distance = readInRange(pnh, "max_correction_distance", o.max_correction_distance, 0.0, 100.0);
   o.max_correction_angle = readInRange(pnh, "max_correction_angle", o.max_correction_angle, 0.0, M_PI);
@@ -80,6 +84,25 @@ SlamOptions readOptions(const ros::NodeHandle& pnh) {
   o.optimization.huber_scale = readInRange(pnh, "optimization/huber_scale", o.optimization.huber_scale, 1e-6, 1e6);
   o.optimization.max_num_iterations =
       readInRange(pnh, "optimization/max_num_iterations", o.optimization.max_num_iterations, 1, 10000);
+  o.optimization.estimate_odometry_scale =
+      read<bool>(pnh, "optimization/estimate_odometry_scale", o.optimization.estimate_odometry_scale);
+  o.optimization.odometry_scale_prior_weight = readInRange(pnh, "optimization/odometry_scale_prior_weight",
+                                                           o.optimization.odometry_scale_prior_weight, 1e-6, 1e6);
+  o.submap_rebuild_tolerance = readInRange(pnh, "submaps/rebuild_tolerance", o.submap_rebuild_tolerance, 0.0, 1.0);
+  o.finished_submap_matches = readInRange(pnh, "finished_submap_matches", o.finished_submap_matches, 0, 100);
+  o.finished_submap_min_overlap =
+      readInRange(pnh, "finished_submap_min_overlap", o.finished_submap_min_overlap, 0.0, 1.0);
+  o.finished_submap_min_points =
+      readInRange(pnh, "finished_submap_min_points", o.finished_submap_min_points, 1, 100000);
+  o.finished_submap_markings = read<bool>(pnh, "finished_submap_markings", o.finished_submap_markings);
+  o.finished_submap_min_degeneracy =
+      readInRange(pnh, "finished_submap_min_degeneracy", o.finished_submap_min_degeneracy, 0.0, 1.0);
+  o.scale_calibration_gain = readInRange(pnh, "scale_calibration/gain", o.scale_calibration_gain, 0.0, 1.0);
+  o.scale_calibration_min_lever =
+      readInRange(pnh, "scale_calibration/min_lever", o.scale_calibration_min_lever, 0.0, 100.0);
+  o.scale_calibration_max_innovation =
+      readInRange(pnh, "scale_calibration/max_innovation", o.scale_calibration_max_innovation, 0.0, 1.0);
+  o.finished_submap_min_gap = readInRange(pnh, "finished_submap_min_gap", o.finished_submap_min_gap, 0, 100000);
   o.optimize_every_n_nodes = readInRange(pnh, "optimize_every_n_nodes", o.optimize_every_n_nodes, 1, 1000000);
   o.map_min_hits = readInRange(pnh, "map_min_hits", o.map_min_hits, 1, 65535);
   return o;
@@ -94,6 +117,7 @@ FrameSettings readFrameSettings(const ros::NodeHandle& pnh) {
   f.published_frame = read<std::string>(pnh, "published_frame", f.published_frame);
   f.min_z = readInRange(pnh, "min_z", f.min_z, -100.0, 100.0);
   f.max_z = readInRange(pnh, "max_z", f.max_z, f.min_z, 100.0);
+  if (pnh.hasParam("marking_max_z")) f.marking_max_z = readInRange(pnh, "marking_max_z", 0.0, f.min_z, f.max_z);
   return f;
 }
 

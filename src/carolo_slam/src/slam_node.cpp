@@ -85,6 +85,7 @@ class SlamNode {
     published_frame_ = frames.published_frame;
     min_z_ = frames.min_z;
     max_z_ = frames.max_z;
+    marking_max_z_ = frames.marking_max_z;
     // >= 20 Hz: consumers of map -> base_footprint must never wait for a scan
     const double transform_period = readInRange(pnh, "transform_publish_period_sec", 0.025, 0.001, 0.05);
     const double map_period = readInRange(pnh, "map_publish_period_sec", 1.0, 0.05, 3600.0);
@@ -175,7 +176,8 @@ class SlamNode {
                         topic.c_str(), stamp.toSec(), cloud->header.frame_id.c_str(), error.what());
       return;
     }
-    const CloudPoints extracted = extractPoints(*cloud, tf2::transformToEigen(robot_to_cloud), min_z_, max_z_);
+    const CloudPoints extracted =
+        extractPoints(*cloud, tf2::transformToEigen(robot_to_cloud), min_z_, max_z_, marking_max_z_);
     if (!extracted.problem.empty()) {
       ROS_WARN_THROTTLE(kWarnPeriod, "carolo_slam: %s: cloud at %.3f s skipped: %s", topic.c_str(), stamp.toSec(),
                         extracted.problem.c_str());
@@ -186,7 +188,8 @@ class SlamNode {
                         extracted.non_finite_points, cloud->width * cloud->height);
     }
     last_cloud_stamp_ = stamp;
-    const ScanResult result = slam_.addScan(stamp.toSec(), toPose2D(odom_to_robot.transform), extracted.points);
+    const ScanResult result =
+        slam_.addScan(stamp.toSec(), toPose2D(odom_to_robot.transform), extracted.points, extracted.markings);
     const double processing_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (result.loop_closed) wake_optimizer_.notify_all();
@@ -317,6 +320,7 @@ class SlamNode {
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   std::string map_frame_, odom_frame_, published_frame_;
   double min_z_ = -1.0, max_z_ = 2.0, lookup_timeout_ = 0.2;
+  double marking_max_z_ = -std::numeric_limits<double>::infinity();
   bool localization_only_ = false;
   ros::Publisher map_pub_, pose_pub_, status_pub_;
   ros::Subscriber cloud_sub_, initial_pose_sub_;

@@ -83,16 +83,16 @@ class OfflineRun {
       return false;
     }
     const double start = cpuSeconds();
-    const CloudPoints points =
-        extractPoints(cloud, tf2::transformToEigen(robot_to_cloud), frames_.min_z, frames_.max_z);
+    const CloudPoints points = extractPoints(cloud, tf2::transformToEigen(robot_to_cloud), frames_.min_z, frames_.max_z,
+                                             frames_.marking_max_z);
     if (!points.problem.empty()) {
       ++skipped_malformed_;
       return false;
     }
     const auto& t = odom_to_robot.transform;
     out->stamp = cloud.header.stamp.toSec();
-    out->result =
-        slam_.addScan(out->stamp, Pose2D(t.translation.x, t.translation.y, tf2::getYaw(t.rotation)), points.points);
+    out->result = slam_.addScan(out->stamp, Pose2D(t.translation.x, t.translation.y, tf2::getYaw(t.rotation)),
+                                points.points, points.markings);
     if (slam_.optimizationPending()) slam_.runOptimization();
     const double used = cpuSeconds() - start;
     *cpu += used;
@@ -125,6 +125,7 @@ void writeJson(const std::string& path, const std::vector<CloudOutcome>& outcome
       << ",\n  \"nodes\": " << stats.num_nodes << ",\n  \"submaps\": " << stats.num_submaps
       << ",\n  \"constraints\": " << stats.num_constraints << ",\n  \"loop_closures\": " << stats.num_loop_closures
       << ",\n  \"grid_memory_mb\": " << stats.grid_memory_bytes / 1e6
+      << ",\n  \"odometry_scale\": " << run.slam().odometryScale()
       << ",\n  \"columns\": [\"stamp\", \"x\", \"y\", \"yaw\", \"matched\", \"score\", \"localization\", \"cpu_ms\", "
          "\"grid_memory_mb\"],\n  \"poses\": [";
   for (size_t i = 0; i < outcomes.size(); ++i) {

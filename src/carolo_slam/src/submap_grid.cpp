@@ -37,14 +37,17 @@ void SubmapGrid::growToInclude(int min_kx, int min_ky, int max_kx, int max_ky) {
   std::vector<float> values(static_cast<size_t>(new_width) * new_height, 0.0f);
   std::vector<uint16_t> hits(values.size(), 0);
   std::vector<uint8_t> observed(values.size(), 0);
+  std::vector<uint8_t> marking_observed(values.size(), 0);
   for (int iy = 0; iy < likelihood_.height; ++iy) {
     const size_t src = static_cast<size_t>(iy) * likelihood_.width;
     const size_t dst = static_cast<size_t>(iy + min_ky_ - new_min_ky) * new_width + (min_kx_ - new_min_kx);
     std::copy_n(likelihood_.values.begin() + src, likelihood_.width, values.begin() + dst);
     std::copy_n(hits_.begin() + src, likelihood_.width, hits.begin() + dst);
     std::copy_n(observed_.values.begin() + src, likelihood_.width, observed.begin() + dst);
+    std::copy_n(marking_observed_.values.begin() + src, likelihood_.width, marking_observed.begin() + dst);
   }
   observed_.values.swap(observed);
+  marking_observed_.values.swap(marking_observed);
   likelihood_.values.swap(values);
   hits_.swap(hits);
   min_kx_ = new_min_kx;
@@ -56,6 +59,10 @@ void SubmapGrid::growToInclude(int min_kx, int min_ky, int max_kx, int max_ky) {
   observed_.origin = likelihood_.origin;
   observed_.width = new_width;
   observed_.height = new_height;
+  marking_observed_.resolution = observed_.resolution;
+  marking_observed_.origin = observed_.origin;
+  marking_observed_.width = new_width;
+  marking_observed_.height = new_height;
 }
 
 void SubmapGrid::stamp(int kx, int ky, int hit_increment) {
@@ -71,7 +78,10 @@ void SubmapGrid::stamp(int kx, int ky, int hit_increment) {
   }
 }
 
-void SubmapGrid::insert(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& sensor_origin) {
+void SubmapGrid::insert(const std::vector<Eigen::Vector2d>& obstacles, const Eigen::Vector2d& sensor_origin,
+                        const std::vector<Eigen::Vector2d>& markings) {
+  std::vector<Eigen::Vector2d> points = obstacles;
+  points.insert(points.end(), markings.begin(), markings.end());
   if (points.empty()) return;
   const double res = likelihood_.resolution;
   int min_kx = std::numeric_limits<int>::max(), min_ky = min_kx;
@@ -94,10 +104,12 @@ void SubmapGrid::insert(const std::vector<Eigen::Vector2d>& points, const Eigen:
   max_ky = std::max(max_ky, origin_ky);
   growToInclude(min_kx - kernel_radius_, min_ky - kernel_radius_, max_kx + kernel_radius_, max_ky + kernel_radius_);
   for (const auto& k : cells) stamp(k.x(), k.y(), 1);
-  markObserved(points, sensor_origin);
+  markObserved(points, sensor_origin, &observed_);
+  if (!markings.empty()) markObserved(markings, sensor_origin, &marking_observed_);
 }
 
-void SubmapGrid::markObserved(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& origin) {
+void SubmapGrid::markObserved(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& origin,
+                              MaskGrid* mask) {
   // Farthest point per sector; the sector is then filled by arcs one cell apart (a few thousand cells).
   constexpr int kSectors = 180;
   const double sector_width = 2.0 * M_PI / kSectors;
@@ -126,7 +138,7 @@ void SubmapGrid::markObserved(const std::vector<Eigen::Vector2d>& points, const 
         const int ix = static_cast<int>(std::lround(q.x() / res)) - min_kx_;
         const int iy = static_cast<int>(std::lround(q.y() / res)) - min_ky_;
         if (ix < 0 || iy < 0 || ix >= width() || iy >= height()) continue;
-        observed_.values[static_cast<size_t>(iy) * width() + ix] = 1;
+        mask->values[static_cast<size_t>(iy) * width() + ix] = 1;
       }
     }
   }
@@ -134,6 +146,7 @@ void SubmapGrid::markObserved(const std::vector<Eigen::Vector2d>& points, const 
 
 void SubmapGrid::markAllObserved() {
   std::fill(observed_.values.begin(), observed_.values.end(), 1);
+  std::fill(marking_observed_.values.begin(), marking_observed_.values.end(), 1);
 }
 
 void SubmapGrid::insertHits(const Eigen::Vector2d& point, int hit_count) {
@@ -180,7 +193,8 @@ void SubmapGrid::buildCoarse(int pool_factor) {
 
 size_t SubmapGrid::memoryBytes() const {
   return likelihood_.values.size() * sizeof(float) + coarse_.values.size() * sizeof(float) +
-         hits_.size() * sizeof(uint16_t) + observed_.values.size() + coarse_observed_.values.size();
+         hits_.size() * sizeof(uint16_t) + observed_.values.size() + marking_observed_.values.size() +
+         coarse_observed_.values.size();
 }
 
 }  // namespace carolo_slam

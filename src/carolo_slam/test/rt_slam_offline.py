@@ -29,7 +29,7 @@ LANE = 0.9
 RADIUS = 4.0                   # m, the right lane's centre (counter-clockwise: the right edge is outside)
 SPEED = 0.6                    # m/s
 LAPS = 2
-POSTS = [(5.2 * math.cos(a), 5.2 * math.sin(a)) for a in np.radians(np.arange(0, 360, 30))]
+POSTS = [(5.2 * math.cos(a), 5.2 * math.sin(a)) for a in np.radians(np.arange(0, 360, 15))]
 
 
 def rms_error(t: np.ndarray, xy: np.ndarray, truth: np.ndarray) -> tuple[float, float]:
@@ -127,17 +127,25 @@ class SlamOfflineTest(unittest.TestCase):
         drift, _ = rms_error(odom[:, 0], odom[:, 1:], truth)
         print(f"slam_offline (scale {scale}, gyro bias {gyro_bias} rad/s): error {slam:.4f} m (max {slam_max:.4f}), "
               f"odometry {drift:.4f} m, {result['loop_closures']} loop closures, "
+              f"odometry scale {result['odometry_scale']:.4f}, "
               f"{result['offline_real_time_factor']:.0f}x real time", flush=True)
-        return slam, drift
+        return slam, drift, result["odometry_scale"]
 
     def test_1_exact_odometry(self) -> None:
         rospy.init_node("rt_slam_offline")
-        slam, _ = self.run_offline(1.0, 0.0)
-        self.assertLess(slam, 0.03)
+        slam, _, calibrated = self.run_offline(1.0, 0.0)
+        self.assertLess(slam, 0.01)
+        self.assertAlmostEqual(calibrated, 1.0, delta=0.002)
 
     def test_2_drifting_odometry(self) -> None:
-        slam, drift = self.run_offline(1.02, 0.01)
+        slam, drift, _ = self.run_offline(1.02, 0.01)
         self.assertLess(slam, drift)
+
+    def test_3_scale_error(self) -> None:
+        # a wheel radius 2 % off (the simulated robot's EKF is 0.93 % off): the calibrated scale undoes it
+        slam, drift, calibrated = self.run_offline(1.02, 0.0)
+        self.assertAlmostEqual(calibrated * 1.02, 1.0, delta=0.006)
+        self.assertLess(slam, 0.85 * drift)
 
 
 if __name__ == "__main__":

@@ -42,22 +42,29 @@ class SyntheticCircuit {
   /** The robot's true pose after driving s metres (any s >= 0, laps repeat). */
   Pose2D robotPose(double s) const { return stadium(laneRadius(), s); }
 
-  /** The scan seen at true_pose, in the robot frame. */
-  std::vector<Eigen::Vector2d> scan(const Pose2D& true_pose, std::mt19937* rng, double noise = 0.01) const {
+  /** The scan seen at true_pose, in the robot frame: the box points (lidar) and the marking points (camera). */
+  void scanByKind(const Pose2D& true_pose, std::mt19937* rng, std::vector<Eigen::Vector2d>* boxes,
+                  std::vector<Eigen::Vector2d>* markings, double noise = 0.01) const {
     std::normal_distribution<double> gauss(0.0, noise);
     const Pose2D to_robot = true_pose.inverse();
-    std::vector<Eigen::Vector2d> points;
     for (const auto& m : markings_) {
       const Eigen::Vector2d p = to_robot * m;
       // camera: a trapezoid from 0.3 m to 2.0 m ahead
       if (p.x() < 0.3 || p.x() > 2.0 || std::abs(p.y()) > 0.5 + 0.5 * p.x()) continue;
-      points.emplace_back(p.x() + gauss(*rng), p.y() + gauss(*rng));
+      markings->emplace_back(p.x() + gauss(*rng), p.y() + gauss(*rng));
     }
     for (const auto& b : box_points_) {
       const Eigen::Vector2d p = to_robot * b;
       if (p.norm() > 4.0) continue;
-      points.emplace_back(p.x() + gauss(*rng), p.y() + gauss(*rng));
+      boxes->emplace_back(p.x() + gauss(*rng), p.y() + gauss(*rng));
     }
+  }
+
+  /** The scan seen at true_pose, in the robot frame, both kinds together (markings first). */
+  std::vector<Eigen::Vector2d> scan(const Pose2D& true_pose, std::mt19937* rng, double noise = 0.01) const {
+    std::vector<Eigen::Vector2d> boxes, points;
+    scanByKind(true_pose, rng, &boxes, &points, noise);
+    points.insert(points.end(), boxes.begin(), boxes.end());
     return points;
   }
 

@@ -24,6 +24,20 @@ sensor_msgs::PointCloud2 xyzCloud(const std::vector<Eigen::Vector3f>& points) {
   return cloud;
 }
 
+TEST(CloudConversion, SplitsMarkingsByHeight) {
+  // markfreespace's layout: markings on the road (z 0), lidar points at the scanner's height.
+  const auto cloud = xyzCloud({{1, 0, 0}, {2, 0, 0.136f}, {3, 0, 0.01f}, {4, 0, 0.2f}});
+  const CloudPoints out = extractPoints(cloud, Eigen::Isometry3d::Identity(), -1.0, 2.0, 0.05);
+  ASSERT_EQ(out.markings.size(), 2u);
+  ASSERT_EQ(out.points.size(), 2u);
+  EXPECT_NEAR(out.markings[0].x(), 1.0, 1e-6);
+  EXPECT_NEAR(out.markings[1].x(), 3.0, 1e-6);
+  EXPECT_NEAR(out.points[0].x(), 2.0, 1e-6);
+  EXPECT_NEAR(out.points[1].x(), 4.0, 1e-6);
+  // Without a marking height every point is an obstacle, as before markings had a kind.
+  EXPECT_EQ(extractPoints(cloud, Eigen::Isometry3d::Identity(), -1.0, 2.0).points.size(), 4u);
+}
+
 TEST(CloudConversion, ReadsTransformsAndFiltersPoints) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const auto cloud = xyzCloud({{1, 2, 0}, {nan, 0, 0}, {3, 4, 5}, {0.5f, -1, 0.2f}});

@@ -25,11 +25,18 @@ struct Drive {
   double time = 0.0;
   Pose2D last_truth, last_odom;
   ScanResult last_result;
+  bool by_kind = false;  // hand the markings to SLAM as markings (else everything is an obstacle)
 
   ScanResult step(GraphSlam* slam) {
     last_truth = circuit.robotPose(s);
     last_odom = odometry.update(last_truth);
-    last_result = slam->addScan(time, last_odom, circuit.scan(last_truth, &rng));
+    if (by_kind) {
+      std::vector<Eigen::Vector2d> boxes, markings;
+      circuit.scanByKind(last_truth, &rng, &boxes, &markings);
+      last_result = slam->addScan(time, last_odom, boxes, markings);
+    } else {
+      last_result = slam->addScan(time, last_odom, circuit.scan(last_truth, &rng));
+    }
     // The node runs this in a background thread; here it runs in line, deterministically.
     if (slam->optimizationPending()) slam->runOptimization();
     s += kStep;
@@ -66,6 +73,106 @@ TEST(GraphSlam, LoopClosureBringsTheDriftDown) {
   EXPECT_LT(slam_angle_error, 0.02);
   EXPECT_LT(worst_lap3, 0.1);
   EXPECT_EQ(slam.stats().mode, SlamMode::kLocalization);
+}
+
+// A circle of nodes whose odometry reports 3 % less than the truth; a fixed submap at the origin with a few nodes
+// located in it (as scan matches would): the optimiser must recover the scale and the trajectory.
+TEST(PoseGraph, EstimatesTheOdometryScale) {
+  constexpr double kTrueScale = 1.03;
+  constexpr int kNodes = 60;
+  const auto truth = [](int i) {
+    const double phi = 2.0 * M_PI * i / kNodes;
+    return Pose2D(3.0 * std::cos(phi), 3.0 * std::sin(phi), normalizeAngle(phi + M_PI / 2));
+  };
+  PoseGraphProblem problem;
+  problem.submap_poses = {Pose2D()};
+  Pose2D integrated = truth(0);
+  for (int i = 0; i < kNodes; ++i) {
+    if (i > 0) {
+      Pose2D delta = truth(i - 1).inverse() * truth(i);
+      delta.x /= kTrueScale;
+      delta.y /= kTrueScale;
+      integrated = integrated * delta;
+      Constraint odometry;
+      odometry.kind = Constraint::Kind::kOdometry;
+      odometry.from = i - 1;
+      odometry.to = i;
+      odometry.relative = delta;
+      odometry.translation_weight = odometry.rotation_weight = 300.0;
+      problem.constraints.push_back(odometry);
+    }
+    problem.node_poses.push_back(integrated);
+    if (i % 10 == 0) {
+      Constraint located;
+      located.kind = Constraint::Kind::kIntraSubmap;
+      located.to = i;
+      located.relative = truth(i);
+      located.translation_weight = located.rotation_weight = 10.0;
+      problem.constraints.push_back(located);
+    }
+  }
+  PoseGraphProblem held = problem;
+  PoseGraphOptions options;
+  optimizePoseGraph(options, &held);
+  EXPECT_DOUBLE_EQ(held.odometry_scale, 1.0);
+  options.estimate_odometry_scale = true;
+  options.max_num_iterations = 100;
+  const OptimizationSummary summary = optimizePoseGraph(options, &problem);
+  EXPECT_NEAR(summary.odometry_scale, kTrueScale, 2e-3);
+  double worst = 0.0, worst_held = 0.0;
+  for (int i = 0; i < kNodes; ++i) {
+    worst = std::max(worst, translationDistance(problem.node_poses[i], truth(i)));
+    worst_held = std::max(worst_held, translationDistance(held.node_poses[i], truth(i)));
+  }
+  std::printf("[ figures  ] odometry scale %.4f (true %.2f): worst node %.4f m, %.4f m with the scale held\n",
+              summary.odometry_scale, kTrueScale, worst, worst_held);
+  EXPECT_LT(worst, 0.01);
+  EXPECT_GT(worst_held, 3.0 * worst);
+}
+
+// The odometry reports 2 % too much; the lidar-like boxes and posts of the circuit, matched metres back, calibrate it.
+TEST(GraphSlam, CalibratesTheOdometryScale) {
+  SlamOptions options;
+  options.ceres_scan_matcher.translation_weight = 200.0;
+  options.ceres_scan_matcher.rotation_weight = 100.0;
+  options.finished_submap_matches = 2;
+  options.finished_submap_min_overlap = 0.2;
+  options.finished_submap_min_gap = 10;
+  options.finished_submap_markings = false;
+  options.finished_submap_min_degeneracy = 0.2;
+  options.scale_calibration_gain = 0.1;
+  options.optimize_every_n_nodes = 10;
+  options.intra_submap_translation_weight = 1.0;
+  options.intra_submap_rotation_weight = 3.0;
+  options.odometry_translation_weight = 300.0;
+  options.odometry_rotation_weight = 300.0;
+  Drive drive;
+  drive.odometry = DriftingOdometry{1.02, 0.0};
+  drive.by_kind = true;
+  GraphSlam slam(options);
+  Drive uncalibrated_drive;
+  uncalibrated_drive.odometry = DriftingOdometry{1.02, 0.0};
+  uncalibrated_drive.by_kind = true;
+  options.scale_calibration_gain = 0.0;
+  GraphSlam uncalibrated(options);
+  double squared = 0.0, uncalibrated_squared = 0.0;
+  const int scans = 2 * drive.scansPerLap();
+  for (int i = 0; i < scans; ++i) {
+    drive.step(&slam);
+    uncalibrated_drive.step(&uncalibrated);
+    if (i >= drive.scansPerLap()) {
+      squared += std::pow(translationDistance(drive.last_result.pose, drive.last_truth), 2);
+      uncalibrated_squared +=
+          std::pow(translationDistance(uncalibrated_drive.last_result.pose, uncalibrated_drive.last_truth), 2);
+    }
+  }
+  const double rms = std::sqrt(squared / drive.scansPerLap());
+  const double uncalibrated_rms = std::sqrt(uncalibrated_squared / drive.scansPerLap());
+  std::printf("[ figures  ] odometry scale %.4f (true %.4f); lap 2 error %.3f m rms, %.3f m uncalibrated\n",
+              slam.odometryScale(), 1.0 / 1.02, rms, uncalibrated_rms);
+  EXPECT_NEAR(slam.odometryScale(), 1.0 / 1.02, 0.004);
+  EXPECT_DOUBLE_EQ(uncalibrated.odometryScale(), 1.0);
+  EXPECT_LT(rms, uncalibrated_rms);
 }
 
 TEST(GraphSlam, CostStaysBoundedOverManyLaps) {

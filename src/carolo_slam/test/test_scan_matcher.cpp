@@ -139,6 +139,23 @@ TEST(CorrelativeScanMatcher, RefusesAmbiguousStraight) {
   EXPECT_FALSE(found.found);
 }
 
+TEST(SubmapGrid, MarkingsHaveTheirOwnObservedArea) {
+  // A wall 4 m ahead (lidar) and a marking line seen up to 2 m: beyond 2 m the line is unknown, not absent.
+  SubmapGrid grid(0.025, 0.03);
+  std::vector<Eigen::Vector2d> wall, line;
+  for (double y = -1.0; y <= 1.0; y += 0.02) wall.emplace_back(4.0, y);
+  for (double x = 0.3; x <= 2.0; x += 0.02) line.emplace_back(x, 0.5);
+  grid.insert(wall, Eigen::Vector2d::Zero(), line);
+  EXPECT_TRUE(grid.observed(Eigen::Vector2d(3.0, 0.5)));          // the lidar saw up to the wall
+  EXPECT_FALSE(grid.markingObserved(Eigen::Vector2d(3.0, 0.5)));  // the camera did not
+  EXPECT_TRUE(grid.markingObserved(Eigen::Vector2d(1.5, 0.5)));
+  EXPECT_FALSE(grid.observed(Eigen::Vector2d(4.5, 0.0)));  // behind the wall
+  // Both kinds are hits in the map.
+  const int ix = static_cast<int>(std::lround((1.5 - grid.cellCenter(0, 0).x()) / 0.025));
+  const int iy = static_cast<int>(std::lround((0.5 - grid.cellCenter(0, 0).y()) / 0.025));
+  EXPECT_GT(grid.hits(ix, iy), 0);
+}
+
 TEST(VoxelFilter, KeepsOnePointPerVoxelAndCapsTheCount) {
   std::vector<Eigen::Vector2d> points;
   for (int i = 0; i < 1000; ++i) points.emplace_back(0.001 * i, 0.0);  // 1 m of dense points

@@ -4,6 +4,7 @@
 #include <sensor_msgs/PointCloud2.h>
 #include <Eigen/Geometry>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -11,10 +12,11 @@ namespace carolo_slam {
 
 /** The usable points of a cloud, and what was wrong with it. */
 struct CloudPoints {
-  std::vector<Eigen::Vector2d> points;  // x, y in the target frame
-  int non_finite_points = 0;            // NaN / inf, dropped
-  int outside_z_points = 0;             // outside [min_z, max_z] in the target frame, dropped
-  std::string problem;                  // non-empty: the cloud cannot be used at all
+  std::vector<Eigen::Vector2d> points;    // x, y in the target frame (obstacles: everything above marking_max_z)
+  std::vector<Eigen::Vector2d> markings;  // x, y of the points at or below marking_max_z (road markings)
+  int non_finite_points = 0;              // NaN / inf, dropped
+  int outside_z_points = 0;               // outside [min_z, max_z] in the target frame, dropped
+  std::string problem;                    // non-empty: the cloud cannot be used at all
 };
 
 /**
@@ -23,7 +25,7 @@ struct CloudPoints {
  * target_from_cloud, projected to the plane, with z filtered. A malformed cloud gives a problem, never a throw.
  */
 CloudPoints extractPoints(const sensor_msgs::PointCloud2& cloud, const Eigen::Isometry3d& target_from_cloud,
-                          double min_z, double max_z);
+                          double min_z, double max_z, double marking_max_z = -std::numeric_limits<double>::infinity());
 
 }  // namespace carolo_slam
 

@@ -34,10 +34,14 @@ struct SlamOptions {
   double motion_filter_max_time = 5.0;      // s
   // tracking
   CeresMatcherOptions ceres_scan_matcher;
-  double min_match_score = 0.35;         // a match scoring less keeps the odometry prior
-  double max_correction_distance = 0.3;  // m, a match moving the prior farther is refused
-  double max_correction_angle = 0.25;    // rad
-  int relocalize_after_poor_scans = 10;  // in localisation: a correlative search after this many poor scans
+  // The prior of the matches whose start is not the odometry (refining a correlative search, the matches against
+  // finished submaps): loosely held, so that the grid decides.
+  double loose_translation_weight = 0.2;  // 1/m
+  double loose_rotation_weight = 0.1;     // 1/rad
+  double min_match_score = 0.35;          // a match scoring less keeps the odometry prior
+  double max_correction_distance = 0.3;   // m, a match moving the prior farther is refused
+  double max_correction_angle = 0.25;     // rad
+  int relocalize_after_poor_scans = 10;   // in localisation: a correlative search after this many poor scans
   // loop closure (constraint builder)
   CorrelativeMatcherOptions constraint_builder;
   double loop_closure_max_distance = 1.5;  // m, finished submaps with a node this close are searched
@@ -59,6 +63,22 @@ struct SlamOptions {
   double loop_closure_rotation_weight = 50.0;
   int optimize_every_n_nodes = 60;
   PoseGraphOptions optimization;
+  // After an optimisation, a submap whose nodes moved in it by more than this is rebuilt from its nodes' scans at
+  // their optimised poses (so the map and the next matches follow the optimised trajectory, not the first guess).
+  double submap_rebuild_tolerance = 0.002;  // m, and rad
+  // Each new node is also matched (loosely held) against the newest finished submaps of its own lap: metres of
+  // travel apart instead of one node step, these constraints observe the odometry's scale.
+  int finished_submap_matches = 0;              // submaps per node (0: none)
+  double finished_submap_min_overlap = 0.5;     // fraction of the scan in the submap's observed area
+  int finished_submap_min_points = 20;          // and at least this many points there
+  bool finished_submap_markings = true;         // false: only the obstacles (lidar) are matched there
+  int finished_submap_min_gap = 15;             // nodes between the submap's last node and this one (the lever arm)
+  double finished_submap_min_degeneracy = 0.0;  // a match held along one direction only is not used
+  // Odometry scale calibration from those matches: a match lying `along` metres ahead of the prediction, at a lever of
+  // `lever` metres of travel from the submap's nodes, multiplies the scale by 1 + gain * along / lever.
+  double scale_calibration_gain = 0.0;             // 0: the scale stays 1
+  double scale_calibration_min_lever = 1.0;        // m
+  double scale_calibration_max_innovation = 0.02;  // along / lever is capped to this
   // map
   int map_min_hits = 2;  // a cell is occupied after this many hits in one submap
 };
@@ -109,11 +129,18 @@ class GraphSlam {
  public:
   explicit GraphSlam(const SlamOptions& options);
 
-  /** Processes one scan: odom_pose is odom -> robot at the scan's stamp, points are in the robot frame. */
-  ScanResult addScan(double stamp, const Pose2D& odom_pose, const std::vector<Eigen::Vector2d>& points);
+  /**
+   * Processes one scan: odom_pose is odom -> robot at the scan's stamp; points (obstacles: the lidar) and markings
+   * (road markings, see SubmapGrid::markingObserved) are in the robot frame.
+   */
+  ScanResult addScan(double stamp, const Pose2D& odom_pose, const std::vector<Eigen::Vector2d>& points,
+                     const std::vector<Eigen::Vector2d>& markings = {});
 
   /** map -> odom, the correction to publish. */
   Pose2D mapToOdom() const;
+
+  /** The odometry's scale factor as the last optimisation estimated it (1 until then). */
+  double odometryScale() const;
 
   /** The odometry was reset (time jump): the next scan starts a new odometry reference. */
   void resetOdometry();
@@ -143,7 +170,21 @@ class GraphSlam {
     Pose2D odom;
     double stamp = 0.0;
     std::vector<int> submaps;
+    // robot frame, range-filtered: the submaps are rebuilt from them
+    std::vector<Eigen::Vector2f> points;
+    std::vector<Eigen::Vector2f> markings;
+    double path = 0.0;  // m travelled since the first node (scaled odometry)
   };
+  // A scan's points for matching, by kind (each kind is tested against its own observed area).
+  struct MatchingPoints {
+    std::vector<Eigen::Vector2d> obstacles;
+    std::vector<Eigen::Vector2d> markings;
+  };
+  MatchingPoints matchingPoints(const std::vector<Eigen::Vector2d>& obstacles,
+                                const std::vector<Eigen::Vector2d>& markings) const;
+  // The points that fall where the submap has looked, pushed outwards by margin first.
+  static std::vector<Eigen::Vector2d> knownAreaPoints(const SubmapGrid& grid, const Pose2D& in_submap,
+                                                      const MatchingPoints& points, double margin);
   struct Submap {
     Pose2D pose;  // map frame
     std::unique_ptr<SubmapGrid> grid;
@@ -160,7 +201,9 @@ class GraphSlam {
   void finishSubmap(int index);
   // Appends a constraint of `kind` with that kind's weights from the options.
   void addConstraint(Constraint::Kind kind, int from, int to, const Pose2D& relative);
-  int addNode(double stamp, const Pose2D& pose, const Pose2D& odom, const std::vector<Eigen::Vector2d>& points);
+  int addNode(double stamp, const Pose2D& pose, const Pose2D& odom, const std::vector<Eigen::Vector2d>& points,
+              const std::vector<Eigen::Vector2d>& markings);
+  void matchRecentFinishedSubmaps(int node, const MatchingPoints& matching_points);
   bool searchLoopClosures(int node, const std::vector<Eigen::Vector2d>& points, int* closed_submap,
                           Pose2D* closed_pose);
   int nearestCoveringNode(const Pose2D& pose, double radius, bool old_only, int current_node) const;
@@ -168,6 +211,10 @@ class GraphSlam {
   void switchToLocalization(int tracked_submap);
   bool relocalize(int submap, const std::vector<Eigen::Vector2d>& points, const Pose2D& around, Pose2D* pose);
   void setMapToOdom(const Pose2D& map_to_odom);
+  Pose2D predictPose(const Pose2D& odom_pose) const;
+  // Re-inserts the nodes of every submap they moved in by more than submap_rebuild_tolerance.
+  void rebuildMovedSubmaps(const std::vector<Pose2D>& submaps_before, const std::vector<Pose2D>& nodes_before);
+  void rebuildSubmap(int index);
 
   SlamOptions options_;
   CeresScanMatcher tracking_matcher_;
@@ -185,6 +232,11 @@ class GraphSlam {
   int tracked_submap_ = -1;    // localisation target
   int link_submap_ = -1;       // after localisation, the first new node is tied to this submap
   int last_odometry_node_ = -1;
+  // The frontend's last pose and its odometry: the next prior is this pose moved by the scaled odometry since.
+  bool have_frontend_pose_ = false;
+  Pose2D frontend_pose_;
+  Pose2D frontend_odom_;
+  double odometry_scale_ = 1.0;
   bool have_last_node_ = false;
   Pose2D last_node_odom_;
   double last_node_stamp_ = 0.0;

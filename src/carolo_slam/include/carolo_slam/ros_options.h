@@ -4,6 +4,7 @@
 
 #include <ros/node_handle.h>
 
+#include <limits>
 #include <string>
 
 namespace carolo_slam {
@@ -15,6 +16,9 @@ struct FrameSettings {
   std::string published_frame = "base_footprint";
   double min_z = -1.0;
   double max_z = 2.0;
+  // Points at or below this height are road markings (markfreespace samples them from the fitted lines): they have
+  // an observed area of their own (see SubmapGrid::markingObserved). -inf: no point is a marking.
+  double marking_max_z = -std::numeric_limits<double>::infinity();
 };
 
 // The SLAM core's options from cartographer-style private parameters; a bad value throws

@@ -56,7 +56,8 @@ class SubmapGrid {
    * Inserts points given in the submap frame, seen from sensor_origin (submap frame). Besides the hits, marks
    * as observed the area the scan saw: in each angular sector around the origin, up to its farthest point.
    */
-  void insert(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& sensor_origin);
+  void insert(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& sensor_origin,
+              const std::vector<Eigen::Vector2d>& markings = {});
   /** Marks every cell observed (a saved map: the matcher then uses all points). */
   void markAllObserved();
   /**
@@ -65,6 +66,13 @@ class SubmapGrid {
    * a straight line) back onto the known part, which makes the pose slip backwards along a straight.
    */
   bool observed(const Eigen::Vector2d& point) const { return observed_.nearest(point.x(), point.y()); }
+  /**
+   * The same for road markings, from the marking points alone. markfreespace samples the markings from the fitted
+   * lines up to the end of their domain, well short of the lidar's range: judged by the lidar's observed area, the
+   * newly seen far end of every line counts as known, has no hits yet and pulls the pose backwards, node after
+   * node (measured: chained matching shortened the travel by 2.3 %; the lidar alone by 0.2 %).
+   */
+  bool markingObserved(const Eigen::Vector2d& point) const { return marking_observed_.nearest(point.x(), point.y()); }
   const MaskGrid& observedMask() const { return observed_; }
   const MaskGrid& coarseObservedMask() const { return coarse_observed_; }
   /** Marks a cell hit hit_count times (used to build a submap from a saved map). */
@@ -86,7 +94,7 @@ class SubmapGrid {
  private:
   void growToInclude(int min_kx, int min_ky, int max_kx, int max_ky);
   void stamp(int kx, int ky, int hit_increment);
-  void markObserved(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& origin);
+  void markObserved(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& origin, MaskGrid* mask);
 
   double sigma_;
   int kernel_radius_;
@@ -95,7 +103,8 @@ class SubmapGrid {
   FloatGrid likelihood_;
   FloatGrid coarse_;
   std::vector<uint16_t> hits_;
-  MaskGrid observed_;
+  MaskGrid observed_;          // by every point (obstacles and markings)
+  MaskGrid marking_observed_;  // by the marking points
   MaskGrid coarse_observed_;
 };
 
