@@ -294,8 +294,11 @@ void GraphSlam::matchRecentFinishedSubmaps(int node_index, const MatchingPoints&
     const double innovation = std::clamp(along / lever, -options_.scale_calibration_max_innovation,
                                          options_.scale_calibration_max_innovation);
     constexpr double kMaxScaleError = 0.2;
-    odometry_scale_ = std::clamp(odometry_scale_ * (1.0 + options_.scale_calibration_gain * innovation),
-                                 1.0 - kMaxScaleError, 1.0 + kMaxScaleError);
+    // The first matches average (gain 1 / count), later ones follow with the configured gain.
+    ++scale_calibration_matches_;
+    const double gain = std::max(options_.scale_calibration_gain, 1.0 / scale_calibration_matches_);
+    odometry_scale_ =
+        std::clamp(odometry_scale_ * (1.0 + gain * innovation), 1.0 - kMaxScaleError, 1.0 + kMaxScaleError);
   }
 }
 

@@ -29,7 +29,10 @@ LANE = 0.9
 RADIUS = 4.0                   # m, the right lane's centre (counter-clockwise: the right edge is outside)
 SPEED = 0.6                    # m/s
 LAPS = 2
-POSTS = [(5.2 * math.cos(a), 5.2 * math.sin(a)) for a in np.radians(np.arange(0, 360, 15))]
+# 24 posts at irregular angles (a fixed draw): evenly spaced ones would make the circle look the same after
+# a turn of one spacing, and a loop closure could land there
+POST_ANGLES = np.radians(np.sort(np.random.default_rng(3).uniform(0, 360, 24)))
+POSTS = [(5.2 * math.cos(a), 5.2 * math.sin(a)) for a in POST_ANGLES]
 
 
 def rms_error(t: np.ndarray, xy: np.ndarray, truth: np.ndarray) -> tuple[float, float]:

@@ -237,6 +237,7 @@ class GraphSlam {
   Pose2D frontend_pose_;
   Pose2D frontend_odom_;
   double odometry_scale_ = 1.0;
+  int scale_calibration_matches_ = 0;
   bool have_last_node_ = false;
   Pose2D last_node_odom_;
   double last_node_stamp_ = 0.0;
