@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """The navigator (move_base) when the lidar stops, against rt_navigator.py's kinematic robot.
 
-The robot drives towards a goal 4 m ahead; at full speed the scans stop and, at the same moment, a box
-appears on the path beyond the braking distance (the navigator cannot see it: driving on along the
-stale costmap would hit it). Checks, against the navigator's own parameters:
+The robot drives towards a goal 4.4 m ahead; once it is driving the scans stop and, at the same moment, a box
+appears on the path just beyond the distance it needs to stop (the navigator cannot see it: driving on
+along the stale costmap would hit it). That distance counts the robot accelerating on towards its top speed
+until the outage is detected, then braking. Checks, against the navigator's own parameters:
 - the stop is detected within expected_update_rate + one costmap update + one controller cycle;
 - from then on cmd_vel decreases monotonically to zero, each step within acc_lim_x (and acc_lim_theta)
   per controller cycle and the whole braking within acc_lim_x in time measured by this node;
-- the travel after the scans stopped is within v0 * detection bound + v0^2 / (2 acc_lim_x); no contact;
+- the travel after the scans stopped is within that distance (blind_travel_bound); no contact;
 - the robot stays stopped, and the goal active, for longer than controller_patience while blind;
 - the warnings name the cause (move_base's message, the stale topic);
 - when the scans come back the robot drives again, passes the box and reaches the goal.
@@ -26,14 +27,22 @@ from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from rosgraph_msgs.msg import Log
 from rt_navigator import ROBOT_RADIUS, World
 
-GOAL = (4.2, 0.0)
+GOAL = (4.4, 0.0)  # inside the 9 m rolling global costmap from the start
 TRIGGER_X, TRIGGER_V = 0.5, 0.6  # stop the scans once past this x at at least this speed
-TRIGGER_X_MAX = 1.2  # the box (BOX_AHEAD beyond) must end well before the goal
-BOX_AHEAD, BOX_DEPTH, BOX_HALF_WIDTH = 1.55, 0.2, 0.15  # front beyond the stop bound + radius
+TRIGGER_X_MAX = 1.2  # the box (placed by blind_travel_bound) must end well before the goal
+BOX_MARGIN, BOX_DEPTH, BOX_HALF_WIDTH = 0.1, 0.2, 0.15  # box front: the stop bound + radius + margin ahead
 STEP_MARGIN = 0.5  # per braking step, |dv| / dt <= acc_lim_x * (1 + margin) in receive times (cycle jitter)
 BLIND_HOLD_EXTRA = 1.0  # s beyond controller_patience that the robot stays blind
 OUTDATED = "Sensor data is out of date, we're not going to allow commanding of the base for safety"
 STALE_TOPIC = "The scan_filtered observation buffer has not been updated for"
+
+
+def blind_travel_bound(v0: float, detect: float, acc: float, v_max: float) -> float:
+    """The most a robot at v0 travels from the last scan to standstill: accelerating at acc (up to v_max)
+    until the outage is detected `detect` seconds later, then braking at acc."""
+    t_acc = min(detect, max(0.0, (v_max - v0) / acc))
+    v_detect = v0 + acc * t_acc
+    return v0 * t_acc + 0.5 * acc * t_acc ** 2 + v_detect * (detect - t_acc) + v_detect ** 2 / (2.0 * acc)
 
 
 class GatedPublisher:
@@ -73,6 +82,9 @@ class SensorTimeoutTest(unittest.TestCase):
     def test_lidar_stops(self) -> None:
         acc_x = rospy.get_param("/move_base/TebLocalPlannerROS/acc_lim_x")
         acc_theta = rospy.get_param("/move_base/TebLocalPlannerROS/acc_lim_theta")
+        # the TEB's top speed: its max_vel_x if set, else the robot config's drive limit (robot_drive)
+        v_max = rospy.get_param("/move_base/TebLocalPlannerROS/max_vel_x",
+                                rospy.get_param("/robot/drive/max_linear_velocity"))
         freq = rospy.get_param("/move_base/controller_frequency")
         patience = rospy.get_param("/move_base/controller_patience")
         rate = rospy.get_param("/move_base/local_costmap/obstacle_layer/scan/expected_update_rate")
@@ -114,7 +126,9 @@ class SensorTimeoutTest(unittest.TestCase):
             gate.open = False
             t_blind = rospy.get_time()
             x0, v0 = world.x, world.commands[-1][1]
-            world.boxes.append((x0 + BOX_AHEAD, -BOX_HALF_WIDTH, x0 + BOX_AHEAD + BOX_DEPTH, BOX_HALF_WIDTH))
+            stop_bound = blind_travel_bound(v0, detect_bound, acc_x, v_max) + 0.02
+            box_ahead = stop_bound + ROBOT_RADIUS + BOX_MARGIN
+            world.boxes.append((x0 + box_ahead, -BOX_HALF_WIDTH, x0 + box_ahead + BOX_DEPTH, BOX_HALF_WIDTH))
         self.assertLessEqual(x0, TRIGGER_X_MAX, f"{TRIGGER_V} m/s only at x {x0:.2f}: the box would reach the goal")
         self.wait_for(lambda: last_command()[1:] == (0.0, 0.0), 10.0, "standstill after the scans stopped")
         with world.lock:
@@ -123,7 +137,7 @@ class SensorTimeoutTest(unittest.TestCase):
             clearance_blind = world.min_clearance
         # Checked at once (a navigator driving on blind would already have finished the goal).
         self.assertGreater(clearance_blind, 0.0, f"the robot hit the box while blind (stopped at x {x_stopped:.2f}, "
-                           f"scans stopped at x {x0:.2f}, box from x {x0 + BOX_AHEAD:.2f})")
+                           f"scans stopped at x {x0:.2f}, box from x {x0 + box_ahead:.2f})")
         self.assertEqual(client.get_state(), GoalStatus.ACTIVE, "the goal ended while blind")
         # Blind for longer than controller_patience: the robot must stay stopped and the goal active.
         self.wait_for(lambda: rospy.get_time() > t_stopped + patience + BLIND_HOLD_EXTRA, patience + 5.0,
@@ -179,8 +193,7 @@ class SensorTimeoutTest(unittest.TestCase):
         decel = v_first / max(t_zero - t_first, 1e-6)
         self.assertLessEqual(decel, acc_x * 1.1, f"braked at {decel:.3f} m/s^2 (acc_lim_x {acc_x})")
         self.assertGreater(v_first, 0.3, "the robot was not driving when the outage was detected")
-        stop_bound = v0 * detect_bound + v0 * v0 / (2.0 * acc_x) + 0.02
-        self.assertLess(stop_bound + ROBOT_RADIUS, BOX_AHEAD, "box within the stop bound: the test proves nothing")
+        self.assertLess(x0 + box_ahead + BOX_DEPTH, GOAL[0] - 0.5, "the box leaves no room before the goal")
         travel = x_stopped - x0
         self.assertLessEqual(travel, stop_bound, f"travelled {travel:.2f} m blind (bound {stop_bound:.2f} m)")
         rospy.loginfo("lidar stop at x %.2f, v %.2f: detected after %.2f s (bound %.2f), braked %.2f m/s^2 over "

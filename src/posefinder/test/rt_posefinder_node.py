@@ -15,7 +15,7 @@ import rospy
 import rostest
 import tf2_ros
 from actionlib_msgs.msg import GoalID
-from geometry_msgs.msg import Point, TransformStamped
+from geometry_msgs.msg import Point, PoseStamped, TransformStamped
 from move_base_msgs.msg import MoveBaseAction
 
 from carolo_msgs.msg import Road, RoadLine
@@ -45,22 +45,32 @@ class PoseFinderNodeTest(unittest.TestCase):
         rospy.init_node("rt_posefinder_node")
         self.t0 = rospy.get_time()
         self.lock = threading.Lock()
+        # goals as the node sends them (its ~goal topic: one message per goal sent) and as the fake
+        # move_base executes them (a SimpleActionServer takes the newest of goals that come faster than
+        # it preempts, so its list is no measure of the rate)
         self.goals: list[tuple[float, float, float, float, str]] = []
+        self.executed: list[tuple[float, float]] = []
         self.cancels: list[float] = []
         self.publish_road = True
         self.tf = tf2_ros.TransformBroadcaster()
         self.road_pub = rospy.Publisher("roadDetection/road", Road, queue_size=2)
         rospy.Subscriber("move_base/cancel", GoalID, lambda _m: self.cancels.append(rospy.get_time()))
+        rospy.Subscriber("posefinder/goal", PoseStamped, self.on_goal)
         self.server = actionlib.SimpleActionServer("move_base", MoveBaseAction, self.execute, auto_start=False)
         self.server.start()
         rospy.Timer(rospy.Duration(0.02), self.publish_tf)
         rospy.Timer(rospy.Duration(0.1), self.publish_roads)
 
+    def on_goal(self, msg: PoseStamped) -> None:
+        p = msg.pose
+        with self.lock:
+            self.goals.append((rospy.get_time(), p.position.x, p.position.y,
+                               2 * math.atan2(p.orientation.z, p.orientation.w), msg.header.frame_id))
+
     def execute(self, goal) -> None:
         p = goal.target_pose.pose
         with self.lock:
-            self.goals.append((rospy.get_time(), p.position.x, p.position.y,
-                               2 * math.atan2(p.orientation.z, p.orientation.w), goal.target_pose.header.frame_id))
+            self.executed.append((p.position.x, p.position.y))
         while not self.server.is_preempt_requested() and not rospy.is_shutdown():
             time.sleep(0.01)
         self.server.set_preempted()
@@ -103,6 +113,10 @@ class PoseFinderNodeTest(unittest.TestCase):
         gaps = [b[0] - a[0] for a, b in zip(goals[1:5], goals[2:6], strict=True)]
         period = 1.0 / rospy.get_param("/posefinder/rate")
         self.assertAlmostEqual(sum(gaps) / len(gaps), period, delta=0.2 * period)
+        with self.lock:  # the goals reach move_base: each one executed is one the node sent (the newest
+            sent = {(x, y) for _, x, y, _, _ in self.goals}  # may be executed before its ~goal message is in)
+            self.assertGreaterEqual(len(self.executed), 2)
+            self.assertTrue(all(g in sent for g in self.executed[:-1]))
         client = dynamic_reconfigure.client.Client("posefinder", timeout=10)
         client.update_configuration({"GoalDist": 2.5})
         n = len(self.goals)
