@@ -35,8 +35,9 @@ SPEEDS ?= 0.7 0.9 1.1 1.2
 SEEDS ?= 1-10
 SWEEP_LAPS ?= 2
 OBSTACLES ?= right
+COURSE_OPTIONS ?=
 sweep: build
-	@bash tools/run.sh rosrun carolo_eval speed_sweep --speeds $(SPEEDS) --seeds $(SEEDS) --obstacles $(OBSTACLES) --laps $(SWEEP_LAPS)
+	@bash tools/run.sh rosrun carolo_eval speed_sweep --speeds $(SPEEDS) --seeds $(SEEDS) --obstacles $(OBSTACLES) --laps $(SWEEP_LAPS) --course-options="$(COURSE_OPTIONS)"
 
 lint: bootstrap
 	@bash tools/run.sh ruff check src tests tools
