@@ -25,9 +25,9 @@ from carolo_course.faults import FaultSchedule
 from carolo_course.track import load_scenario
 
 ROBOT_WIDTH = 0.449
-# issue 14's goals are 1.0 m/s without obstacles and 0.8 with them (at the robot's 1.2 m/s top speed); the
-# shipped scenarios' laps measured 0.96-1.16 m/s at 1x: one bound with a margin below the lower goal
-MIN_MEAN_SPEED = 0.75
+# the deployed max_vel_x is 0.9 m/s (issue 14: 1.2 is not robust yet); a lap's mean speed with obstacles
+# was 0.79-0.87 m/s at 0.9 in the sweep: a bound with a margin
+MIN_MEAN_SPEED = 0.6
 MAX_RMS_OFFSET = 0.05
 # the navigator's reaction: the scan source's expected_update_rate plus a controller cycle
 STALE_SCAN_REACTION = 0.5 + 0.2
