@@ -70,6 +70,18 @@ struct DriveRun {
   bool reached = false;
 };
 
+// The planner's input at one control cycle.
+PlanRequest requestAt(const Pose2D& pose, const Velocity& vel, const std::vector<Pose2D>& plan, double period,
+                      const CostGridView& view) {
+  PlanRequest req;
+  req.robot = pose;
+  req.robot_vel = vel;
+  req.plan = plan;
+  req.control_period = period;
+  req.grid = &view;
+  return req;
+}
+
 // Drives an ideal unicycle with the planner's commands.
 DriveRun closedLoop(TebPlanner& planner, const std::vector<Pose2D>& plan, const Grid& grid, Pose2D start, int cycles,
                     double period = 0.2) {
@@ -78,12 +90,7 @@ DriveRun closedLoop(TebPlanner& planner, const std::vector<Pose2D>& plan, const 
   Velocity vel;
   const CostGridView view = grid.view();
   for (int k = 0; k < cycles; ++k) {
-    PlanRequest req;
-    req.robot = pose;
-    req.robot_vel = vel;
-    req.plan = plan;
-    req.control_period = period;
-    req.grid = &view;
+    const PlanRequest req = requestAt(pose, vel, plan, period, view);
     const auto t0 = std::chrono::steady_clock::now();
     const PlanResult res = planner.plan(req);
     run.cycle_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
@@ -96,16 +103,7 @@ DriveRun closedLoop(TebPlanner& planner, const std::vector<Pose2D>& plan, const 
     }
     vel = res.cmd;
     run.commands.push_back(vel);
-    // Exact unicycle integration over one period.
-    if (std::abs(vel.omega) > 1e-9) {
-      const double th2 = pose.theta + vel.omega * period;
-      pose.x += vel.v / vel.omega * (std::sin(th2) - std::sin(pose.theta));
-      pose.y -= vel.v / vel.omega * (std::cos(th2) - std::cos(pose.theta));
-      pose.theta = std::atan2(std::sin(th2), std::cos(th2));
-    } else {
-      pose.x += vel.v * period * std::cos(pose.theta);
-      pose.y += vel.v * period * std::sin(pose.theta);
-    }
+    pose = predictPose(pose, vel, period);  // an exact arc over one period
     run.trajectory.push_back(pose);
     const Pose2D& g = plan.back();
     if (std::hypot(g.x - pose.x, g.y - pose.y) < planner.config().xy_goal_tolerance && std::abs(vel.v) < 0.05) {
@@ -129,13 +127,7 @@ DriveRun delayedLoop(TebPlanner& planner, const std::vector<Pose2D>& plan, const
   const double step = 0.005;
   const int steps_per_cycle = static_cast<int>(std::lround(period / step));
   for (int k = 0; k * period < seconds; ++k) {
-    PlanRequest req;
-    req.robot = pose;
-    req.robot_vel = acting;
-    req.plan = plan;
-    req.control_period = period;
-    req.grid = &view;
-    const PlanResult res = planner.plan(req);
+    const PlanResult res = planner.plan(requestAt(pose, acting, plan, period, view));
     if (!res.ok) ++run.failures;
     run.commands.push_back(res.cmd);
     pending.emplace_back(k * period + delay, res.cmd);
