@@ -1,7 +1,8 @@
 <launch>
-  <!-- The whole system in closed loop (thesis §3.6): simulator, description, EKF, shadow filter,
-       road detection, markfreespace, the navigator with a global (dynamic + obstacle + inflation)
-       and a local (obstacle + inflation) costmap, and the PoseFinder sending goals ahead on the road. -->
+  <!-- The whole system in closed loop (thesis §3.6), in sim time: the simulator with the description
+       (carolo_sim's sim.launch) and the navigation stack (navigation_stack.launch, shared with the
+       vehicle's robot.launch): EKF, shadow filter, road detection, markfreespace, the navigator, the
+       PoseFinder, optionally SLAM; the recorder and rviz on request. -->
   <arg name="scenario" default="default"/>
   <arg name="robot_config" default="$(find carolo_description)/config/arlobot.yaml"/>
   <arg name="real_time_factor" default="1.0"/>
@@ -23,34 +24,10 @@
     <arg name="duration" value="$(arg duration)"/>
   </include>
 
-  <node pkg="carolo_localization" type="ekf_node" name="ekf_se" output="screen">
-    <rosparam command="load" file="$(arg config_dir)/ekf.yaml"/>
-  </node>
-
-  <node pkg="carolo_filters" type="scan_shadow_filter" name="scan_shadow_filter" output="screen">
-    <rosparam command="load" file="$(arg config_dir)/scan_shadow_filter.yaml"/>
-  </node>
-
-  <node pkg="road_detection" type="road_detection" name="road_detection" output="screen">
-    <rosparam command="load" file="$(arg config_dir)/road_detection.yaml"/>
-  </node>
-  <node pkg="road_detection" type="road_record_evaluation" name="road_record_evaluation"/>
-
-  <node pkg="markfreespace" type="markfreespace" name="markfreespace" output="screen">
-    <rosparam command="load" file="$(arg config_dir)/markfreespace.yaml"/>
-  </node>
-
-  <node pkg="carolo_navigation" type="move_base" name="move_base" output="screen">
-    <rosparam command="load" file="$(arg config_dir)/navigation.yaml"/>
-    <param if="$(eval max_vel_x != '')" name="TebLocalPlannerROS/max_vel_x" value="$(arg max_vel_x)" type="double"/>
-  </node>
-
-  <node pkg="posefinder" type="posefinder" name="posefinder" output="screen">
-    <rosparam command="load" file="$(arg config_dir)/posefinder.yaml"/>
-  </node>
-
-  <include if="$(arg slam)" file="$(find carolo_slam)/launch/slam.launch">
-    <arg name="config" value="$(arg config_dir)/slam.yaml"/>
+  <include file="$(find carolo_bringup)/launch/navigation_stack.launch">
+    <arg name="config_dir" value="$(arg config_dir)"/>
+    <arg name="slam" value="$(arg slam)"/>
+    <arg name="max_vel_x" value="$(arg max_vel_x)"/>
   </include>
 
   <node if="$(eval record != '')" pkg="rosbag" type="record" name="record"
