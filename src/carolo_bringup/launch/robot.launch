@@ -12,6 +12,10 @@
   <arg name="slam" default="false"/>
   <arg name="max_vel_x" default=""/>                <!-- overrides TebLocalPlannerROS/max_vel_x (start slow) -->
   <arg name="rviz" default="false"/>
+  <!-- a calibration file (camera_calibration_parsers' YAML, camera_calibration's result): camera_info_publisher
+       publishes camera_info from it per frame. Empty: the camera driver publishes camera_info itself.
+       With a file, the driver's own camera_info must go elsewhere (remap it away from camera_info_topic). -->
+  <arg name="camera_calibration" default=""/>
   <!-- the drivers' topics, when they differ from the interface's names -->
   <arg name="scan_topic" default="scan"/>
   <arg name="image_topic" default="camera/image_raw"/>
@@ -39,6 +43,11 @@
   </include>
   <!-- the planner's drive limits (/robot/drive) come from the robot config even without the description -->
   <rosparam unless="$(arg description)" command="load" file="$(arg robot_config)" ns="robot"/>
+
+  <node if="$(eval camera_calibration != '')" pkg="carolo_bringup" type="camera_info_publisher"
+        name="camera_info_publisher">
+    <param name="file" value="$(arg camera_calibration)"/>
+  </node>
 
   <include file="$(find carolo_bringup)/launch/navigation_stack.launch">
     <arg name="config_dir" value="$(arg config_dir)"/>

@@ -70,3 +70,11 @@ def test_driver_topics_are_remapped_for_every_node() -> None:
         remaps = dict(node.remap_args)
         assert remaps["scan"] == "/lidar/scan" and remaps["cmd_vel"] == "/base/cmd_vel", node.name
         assert remaps["imu/data"] == "imu/data"
+
+
+def test_a_calibration_file_starts_camera_info_publisher() -> None:
+    cfg = config("robot.launch", "camera_calibration:=/tmp/ost.yaml", "camera_info_topic:=/cam/info")
+    node = next(n for n in cfg.nodes if n.name == "camera_info_publisher")
+    assert cfg.params["/camera_info_publisher/file"].value == "/tmp/ost.yaml"
+    assert dict(node.remap_args)["camera/camera_info"] == "/cam/info"
+    assert "camera_info_publisher" not in {n.name for n in config("robot.launch").nodes}
