@@ -32,4 +32,5 @@
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>carolo_testing</test_depend>
 </package>
