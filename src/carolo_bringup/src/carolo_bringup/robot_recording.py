@@ -58,7 +58,9 @@ class LiveRecorder:
         self.records = {t.topic: TopicRecord(t.topic, advertised[t.topic])
                         for t in spec.topics if t.topic in advertised}
         self.edges: list[TfEdge] = []
-        self.subs = [rospy.Subscriber(name, get_message_class(rec.type), self._on_message, name, queue_size=200)
+        # a deep queue and a buffer for whole camera frames: a late callback must not drop messages (rate)
+        self.subs = [rospy.Subscriber(name, get_message_class(rec.type), self._on_message, name, queue_size=200,
+                                      buff_size=1 << 24)
                      for name, rec in self.records.items() if get_message_class(rec.type) is not None]
         self.subs += [rospy.Subscriber(name, TFMessage, self._on_tf, name == "/tf_static", queue_size=200)
                       for name in TF_TOPICS]
