@@ -2,7 +2,10 @@
 they were computed from.
 
     rosrun carolo_eval run_scenario SCENARIO --laps N --out DIR [--rtf X] [--seed S]
-        [--launch PKG/FILE] [--timeout S] [--arg NAME:=VALUE ...]
+        [--launch PKG/FILE] [--timeout S] [--arg NAME:=VALUE ...] [--no-bag] [--no-report]
+
+Beside metrics.json it writes the run's report (report.html and its PNG plots, see
+carolo_eval.report) from the bag, unless --no-report or --no-bag.
 
 Exit codes: 0 the laps were completed; 2 the run could not start (bad scenario, no launch file,
 roscore or the launch died, no ground truth); 3 it started but stopped early (time limit, launch ended):
@@ -97,7 +100,8 @@ def parse(argv: list[str]) -> argparse.Namespace:
                     help=f"sim-time limit [s]; 0: laps × length / {MIN_SPEED} m/s + 30 s")
     ap.add_argument("--arg", action="append", default=[], metavar="NAME:=VALUE", help="extra launch argument")
     ap.add_argument("--robot-config", type=Path, default=None, help="robot config (robot width); default arlobot")
-    ap.add_argument("--no-bag", action="store_true", help="do not record a bag")
+    ap.add_argument("--no-bag", action="store_true", help="do not record a bag (and so no report)")
+    ap.add_argument("--no-report", action="store_true", help="no report.html and plots beside metrics.json")
     a = ap.parse_args(argv)
     if a.laps < 1:
         ap.error("--laps must be at least 1")
@@ -256,7 +260,20 @@ def run(a: argparse.Namespace) -> tuple[int, dict]:
         result.update({"bag_truth_samples": in_bag, "bag_complete": in_bag == result["samples"],
                        "command_latency": latency_from_bag(bag, ev.window.start, ev.window.stop)})
     (a.out / "metrics.json").write_text(json.dumps(result, indent=2) + "\n")
+    if bag is not None and closed and not a.no_report:
+        write_report(bag, a.out, result)
     return (0 if status == "completed" else 3), result
+
+
+def write_report(bag: Path, out: Path, result: dict) -> None:
+    """The report beside metrics.json; a failure to draw it is reported, not the run's failure."""
+    from carolo_eval.report import ReportError
+    from carolo_eval.report_bag import report_from_bag
+
+    try:
+        print(f"run_scenario: report -> {report_from_bag(bag, out, result)}", flush=True)
+    except (ReportError, ImportError) as e:
+        print(f"run_scenario: no report: {e}", file=sys.stderr)
 
 
 def add_slam_cpu(result: dict, probe: CpuProbe) -> None:
