@@ -85,7 +85,18 @@ def align_at_start(estimate: Trajectory, truth: Trajectory, heading_window: floa
     )
 
 
-def evaluate(estimate: Trajectory, truth: Trajectory) -> OdometryErrors:
+@dataclass
+class ErrorSeries:
+    """An estimate moved into the world (`align_at_start`) and its errors at its own sample times
+    within the truth's span."""
+
+    aligned: Trajectory
+    t: np.ndarray
+    position: np.ndarray   # m
+    yaw: np.ndarray        # rad, absolute
+
+
+def error_series(estimate: Trajectory, truth: Trajectory) -> ErrorSeries:
     aligned = align_at_start(estimate, truth)
     inside = (aligned.t >= max(estimate.t[0], truth.t[0])) & (aligned.t <= truth.t[-1])
     t = aligned.t[inside]
@@ -94,9 +105,15 @@ def evaluate(estimate: Trajectory, truth: Trajectory) -> OdometryErrors:
     tx, ty, tyaw = truth.at(t)
     pos = np.hypot(aligned.x[inside] - tx, aligned.y[inside] - ty)
     yaw = np.abs(np.remainder(aligned.yaw[inside] - tyaw + math.pi, 2 * math.pi) - math.pi)
-    span = (truth.t >= t[0]) & (truth.t <= t[-1])
+    return ErrorSeries(aligned, t, pos, yaw)
+
+
+def evaluate(estimate: Trajectory, truth: Trajectory) -> OdometryErrors:
+    e = error_series(estimate, truth)
+    span = (truth.t >= e.t[0]) & (truth.t <= e.t[-1])
     distance = float(np.sum(np.hypot(np.diff(truth.x[span]), np.diff(truth.y[span]))))
-    _, _, radius = fit_circle(aligned.x[inside], aligned.y[inside])
+    inside = (e.aligned.t >= e.t[0]) & (e.aligned.t <= e.t[-1])
+    _, _, radius = fit_circle(e.aligned.x[inside], e.aligned.y[inside])
     return OdometryErrors(
-        distance, float(pos[-1]), float(pos.max()), float(yaw[-1]), float(yaw.max()), radius
+        distance, float(e.position[-1]), float(e.position.max()), float(e.yaw[-1]), float(e.yaw.max()), radius
     )

@@ -64,9 +64,13 @@ class OdometryRecorder:
         with self.lock:
             return [STREAMS[k] for k, v in self.samples.items() if len(v) < 10]
 
-    def evaluate(self) -> dict[str, OdometryErrors]:
+    def trajectories(self) -> dict[str, Trajectory]:
         with self.lock:
-            trajectories = {k: Trajectory.from_samples(v) for k, v in self.samples.items()}
+            return {k: Trajectory.from_samples(v) for k, v in self.samples.items()}
+
+    def evaluate(self, trajectories: dict[str, Trajectory] | None = None) -> dict[str, OdometryErrors]:
+        """The errors of `trajectories` (default: a snapshot of what was recorded so far)."""
+        trajectories = trajectories or self.trajectories()
         truth = trajectories["truth"]
         out = {k: evaluate(trajectories[k], truth) for k in ESTIMATES}
         out["truth"] = evaluate(truth, truth)

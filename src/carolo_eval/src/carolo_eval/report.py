@@ -221,7 +221,7 @@ class Context:
     notes: list[str] = field(default_factory=list)
 
 
-def _pyplot():
+def pyplot():
     import matplotlib
 
     matplotlib.use("Agg")   # headless: no display on the test machine or in CI
@@ -230,15 +230,15 @@ def _pyplot():
     return plt
 
 
-def _save(fig, path: Path) -> Path:
+def save_figure(fig, path: Path) -> Path:
     fig.tight_layout()
     fig.savefig(path, dpi=PNG_DPI)
-    _pyplot().close(fig)
+    pyplot().close(fig)
     return path
 
 
 def plot_course(ctx: Context, path: Path) -> Path:
-    plt = _pyplot()
+    plt = pyplot()
     from matplotlib.collections import LineCollection
 
     tr, rec = ctx.scenario.track, ctx.record
@@ -267,7 +267,7 @@ def plot_course(ctx: Context, path: Path) -> Path:
     ax.set_ylabel("y [m]")
     ax.set_title(f"{ctx.scenario.name}: trajectory by speed")
     ax.legend(loc="best", fontsize=8)
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def _mark_events(ax, ctx: Context, times: list[float], marker: str, color: str, label: str) -> None:
@@ -280,7 +280,7 @@ def _mark_events(ax, ctx: Context, times: list[float], marker: str, color: str, 
 
 
 def plot_lane_offset(ctx: Context, path: Path) -> Path:
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(9, 3.8))
     for start, stop, lane in obstacle_zones(ctx.scenario, ctx.zone_before, ctx.merge_limit):
         ax.axvspan(start, stop, color="tab:red" if lane == "right" else "tab:orange", alpha=0.15, lw=0)
@@ -297,11 +297,11 @@ def plot_lane_offset(ctx: Context, path: Path) -> Path:
     ax.set_ylabel("offset from right-lane centre [m] (+ left)")
     ax.set_title(f"lane offset; dashed: departure limit ±{limit} m; shaded: obstacle zones")
     ax.legend(loc="upper right", fontsize=8)
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def plot_speed(ctx: Context, path: Path) -> Path:
-    plt = _pyplot()
+    plt = pyplot()
     rec = ctx.record
     fig, ax = plt.subplots(figsize=(9, 3.5))
     ax.plot(rec.truth_t - ctx.t0, speeds(rec.truth_t, rec.truth_xy), lw=1, label="true speed")
@@ -316,7 +316,7 @@ def plot_speed(ctx: Context, path: Path) -> Path:
     ax.set_xlabel("time since the run's start [s]")
     ax.set_ylabel("speed [m/s]")
     ax.legend(loc="lower right", fontsize=8)
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def plot_avoidances(ctx: Context, path: Path) -> Path | None:
@@ -324,7 +324,7 @@ def plot_avoidances(ctx: Context, path: Path) -> Path | None:
     if not right:
         ctx.notes.append("avoidances.png: the run met no obstacle on the right lane")
         return None
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 4))
     length = None
     for a in right:
@@ -339,7 +339,7 @@ def plot_avoidances(ctx: Context, path: Path) -> Path | None:
     ax.set_xlabel("distance along the course from the obstacle's centre [m]")
     ax.set_ylabel("offset from right-lane centre [m]")
     ax.legend(loc="upper left", fontsize=7)
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def plot_timing(ctx: Context, path: Path) -> Path | None:
@@ -347,7 +347,7 @@ def plot_timing(ctx: Context, path: Path) -> Path | None:
     if rec.road_t.size == 0 and rec.cmd_t.size < 2:
         ctx.notes.append("timing.png: neither road detections nor velocity commands were recorded")
         return None
-    plt = _pyplot()
+    plt = pyplot()
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(9, 5), sharex=True)
     if rec.road_t.size:
         centre, found_hz, share = rate_per_bin(rec.road_t, rec.road_found, ctx.t0, float(rec.truth_t[-1]))
@@ -369,7 +369,7 @@ def plot_timing(ctx: Context, path: Path) -> Path | None:
     bottom.set_ylabel("controller period [ms]")
     bottom.set_xlabel("time since the run's start [s] (red: 'missed its desired rate' warnings)")
     bottom.legend(loc="upper right", fontsize=8)
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 # -- the page -------------------------------------------------------------------------------------
