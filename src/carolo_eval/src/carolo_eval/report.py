@@ -411,11 +411,32 @@ def _metrics_table(metrics: dict) -> str:
     return f'<table id="metrics">{rows}</table>'
 
 
+CAPTIONS = {
+    "course.png": "the course from above; the ground-truth trajectory coloured by its speed; obstacles (red: right "
+                  "lane, orange: left lane); lane departures and collisions where they began; the goals the "
+                  "PoseFinder sent (/posefinder/goal, odom frame), moved into the world through the EKF's and the "
+                  "truth's poses at the time each was sent.",
+    "lane_offset.png": "offset of the robot's centre from the right-lane centre (+ left) over the centre line's arc "
+                       "length, one line per lap; dashed: the departure limit (lane width − robot width)/2; shaded: "
+                       "the obstacle zones of the metrics (right lane) and the left-lane obstacles.",
+    "speed.png": "the ground truth's speed (from its positions), the commanded speed (/cmd_vel linear.x) and the "
+                 "TEB's speed limit as recorded (receipt times).",
+    "avoidances.png": "each meeting with a right-lane obstacle: lane offset against the distance along the course "
+                      "from the obstacle's centre; the dashed line is the 2 m merge limit after its rear.",
+    "timing.png": "top: road detections found per second and the share of detections that found the road (1 s bins, "
+                  "by exposure stamp); bottom: the controller loop's period, measured as the time between velocity "
+                  "commands as the recorder received them (sim time: steps of the simulator's clock); the "
+                  "navigator's own loop timing is not recorded in the bag. Red lines: 'missed its desired rate' "
+                  "warnings.",
+}
+
+
 def render_html(metrics: dict, images: list[Path], notes: list[str]) -> str:
     """The page: the plots embedded as base64 PNGs (one file to mail or archive), then the metrics."""
     figures = "".join(
         f'<figure><img alt="{p.stem}" src="data:image/png;base64,{base64.b64encode(p.read_bytes()).decode()}">'
-        f"<figcaption>{p.name}</figcaption></figure>" for p in images)
+        f"<figcaption><b>{p.name}</b>: {html.escape(CAPTIONS.get(p.name, ''))}</figcaption></figure>"
+        for p in images)
     missing = "".join(f"<li>{html.escape(n)}</li>" for n in notes)
     title = html.escape(f"{metrics.get('scenario')}: {metrics.get('status', 'bag')}")
     return (f"<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{title}</title>"
