@@ -178,6 +178,19 @@ def test_collisions_as_the_metrics_count_them() -> None:
     assert report.collision_times(contacts, 0.5) == [(1.0, "a"), (1.3, "b"), (2.0, "a")]
 
 
+def test_the_window_cuts_every_series_alike() -> None:
+    t = np.arange(10.0)
+    rec = RunRecord(t, np.column_stack([t, -t]), t / 10, cmd_t=t + 0.5, cmd_v=t, road_t=t, road_found=t > 4,
+                    ekf_t=t, ekf_xy=np.column_stack([t, t]), ekf_yaw=t, contacts=[(1.0, "a"), (4.0, "b")],
+                    rate_miss_t=np.array([2.0, 8.0]), not_recorded=["/x"])
+    cut = rec.window(3.0, 6.0)
+    assert list(cut.truth_t) == [3, 4, 5, 6] and list(cut.truth_xy[:, 1]) == [-3, -4, -5, -6]
+    assert list(cut.truth_yaw) == pytest.approx([0.3, 0.4, 0.5, 0.6])
+    assert list(cut.cmd_t) == [3.5, 4.5, 5.5] and list(cut.cmd_v) == [3, 4, 5]
+    assert list(cut.road_found) == [False, False, True, True] and cut.ekf_xy.shape == (4, 2)
+    assert cut.contacts == [(4.0, "b")] and cut.rate_miss_t.size == 0 and cut.not_recorded == ["/x"]
+
+
 def test_metrics_table_rows() -> None:
     rows = dict(report.scalar_rows({"a": 1, "lat": {"total": {"p95_ms": 3.0}}, "laps": [{"lap": 1}], "n": None}))
     assert rows == {"a": 1, "lat.total.p95_ms": 3.0, "n": None}

@@ -21,7 +21,7 @@ import base64
 import html
 import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -62,15 +62,19 @@ class RunRecord:
 
     def window(self, start: float, stop: float) -> RunRecord:
         """The samples with start <= t <= stop (the metrics' evaluation window)."""
-        def keep(t: np.ndarray) -> np.ndarray:
-            return (t >= start) & (t <= stop)
-        tr, cm, li, ro, go, ek = (keep(self.truth_t), keep(self.cmd_t), keep(self.limit_t), keep(self.road_t),
-                                  keep(self.goal_t), keep(self.ekf_t))
-        return RunRecord(self.truth_t[tr], self.truth_xy[tr], self.truth_yaw[tr], self.cmd_t[cm], self.cmd_v[cm],
-                         self.limit_t[li], self.limit_v[li], self.road_t[ro], self.road_found[ro],
-                         self.goal_t[go], self.goal_xy_odom[go], self.ekf_t[ek], self.ekf_xy[ek], self.ekf_yaw[ek],
-                         [c for c in self.contacts if start <= c[0] <= stop],
-                         self.rate_miss_t[keep(self.rate_miss_t)], list(self.not_recorded))
+        misses = self.rate_miss_t
+        cut: dict[str, object] = {"contacts": [c for c in self.contacts if start <= c[0] <= stop],
+                                  "rate_miss_t": misses[(misses >= start) & (misses <= stop)]}
+        for times, values in SERIES.items():
+            t = getattr(self, times)
+            keep = (t >= start) & (t <= stop)
+            cut.update({name: getattr(self, name)[keep] for name in (times, *values)})
+        return replace(self, **cut)
+
+
+# each time field of RunRecord and the fields sampled at those times
+SERIES = {"truth_t": ("truth_xy", "truth_yaw"), "cmd_t": ("cmd_v",), "limit_t": ("limit_v",),
+          "road_t": ("road_found",), "goal_t": ("goal_xy_odom",), "ekf_t": ("ekf_xy", "ekf_yaw")}
 
 
 # -- the plotted series ---------------------------------------------------------------------------
