@@ -362,6 +362,7 @@ def plot_timing(ctx: Context, path: Path) -> Path | None:
         twin.set_ylabel("share found")
         handles = top.get_lines() + twin.get_lines()
         top.legend(handles, [h.get_label() for h in handles], loc="lower left", fontsize=8)
+    top.set_ylim(bottom=0)
     top.set_ylabel("detections [Hz]")
     if rec.cmd_t.size >= 2:
         t, period = loop_periods(rec.cmd_t)
@@ -415,6 +416,10 @@ def _metrics_table(metrics: dict) -> str:
     return f'<table id="metrics">{rows}</table>'
 
 
+# the totals above the plots (all of them are in the table below)
+HEADLINE = ["laps_completed", "duration_s", "distance_m", "mean_speed_mps", "lane_departures", "collisions",
+            "obstacles_passed", "obstacles_total", "merges_within_2m", "rms_lane_offset_m", "detection_rate",
+            "controller_rate_misses"]
 CAPTIONS = {
     "course.png": "the course from above; the ground-truth trajectory coloured by its speed; obstacles (red: right "
                   "lane, orange: left lane); lane departures and collisions where they began; the goals the "
@@ -442,11 +447,12 @@ def render_html(metrics: dict, images: list[Path], notes: list[str]) -> str:
         f"<figcaption><b>{p.name}</b>: {html.escape(CAPTIONS.get(p.name, ''))}</figcaption></figure>"
         for p in images)
     missing = "".join(f"<li>{html.escape(n)}</li>" for n in notes)
-    title = html.escape(f"{metrics.get('scenario')}: {metrics.get('status', 'bag')}")
+    title = html.escape(f"{metrics.get('scenario')}: {metrics.get('status', 'from its bag')}")
+    headline = ", ".join(f"{k} {format_value(metrics.get(k))}" for k in HEADLINE if k in metrics)
     return (f"<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{title}</title>"
             "<style>body{font-family:sans-serif;margin:1em}img{max-width:100%}table{border-collapse:collapse;"
             "font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px;text-align:left}</style></head><body>"
-            f"<h1>Run report: {title}</h1>"
+            f"<h1>Run report: {title}</h1><p id=headline>{html.escape(headline)}</p>"
             f"{'<h2>Not in this report</h2><ul id=notes>' + missing + '</ul>' if notes else ''}"
             f"{figures}<h2>Metrics</h2>{_metrics_table(metrics)}"
             f"<h2>Laps</h2>{_list_table(metrics.get('laps', []), 'laps')}"
