@@ -330,14 +330,15 @@ def plot_avoidances(ctx: Context, path: Path) -> Path | None:
         return None
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 4))
-    length = None
     for a in right:
         d, off = avoidance_profile(ctx.scenario, a, ctx.u, ctx.offset, ctx.zone_before, ctx.merge_limit)
-        length = ctx.scenario.obstacles[a["obstacle"]].length
         ax.plot(d, off, lw=1, label=f"obstacle {a['obstacle']} lap {a['lap']}: merge {a.get('merge_distance_m')} m")
-    half = length / 2  # the shipped scenarios' right-lane obstacles share one length: one pair of lines
-    ax.axvspan(-half, half, color="tab:red", alpha=0.2, lw=0, label="obstacle")
-    ax.axvline(half + ctx.merge_limit, color="black", ls="--", lw=1, label=f"merge limit ({ctx.merge_limit} m)")
+    # one span and merge line per obstacle length met (the shipped scenarios use one length)
+    for i, length in enumerate(sorted({ctx.scenario.obstacles[a["obstacle"]].length for a in right})):
+        first = i == 0
+        ax.axvspan(-length / 2, length / 2, color="tab:red", alpha=0.2, lw=0, label="obstacle" if first else None)
+        ax.axvline(length / 2 + ctx.merge_limit, color="black", ls="--", lw=1,
+                   label=f"merge limit ({ctx.merge_limit} m after the rear)" if first else None)
     limit = ctx.metrics["lane_departure_limit_m"]
     ax.axhline(limit, color="tab:purple", ls=":", lw=1, label="lane limit")
     ax.set_xlabel("distance along the course from the obstacle's centre [m]")
