@@ -9,11 +9,13 @@ import sys
 from dataclasses import asdict
 from pathlib import Path
 
+import carolo_eval.runner as runner
 import pytest
 import rosbag
 import rospy
 from carolo_course.track import load_scenario
 from carolo_eval.metrics import EvalParams
+from carolo_eval.offline import evaluate_bag
 from carolo_eval.report import ReportError
 from carolo_eval.report_bag import record_from_bag
 from geometry_msgs.msg import Twist
@@ -92,3 +94,20 @@ def test_bag_metrics_keeps_run_scenarios_metrics(tmp_path: Path) -> None:
                          capture_output=True, text=True, timeout=120)
     assert out.returncode == 2 and "run_scenario's metrics.json" in out.stderr
     assert json.loads((tmp_path / "metrics.json").read_text()) == {"status": "completed"}
+
+
+def test_run_scenarios_report_beside_its_metrics(tmp_path: Path) -> None:
+    write_drive(tmp_path / "run.bag")
+    metrics = {**evaluate_bag(tmp_path / "run.bag"), "status": "completed"}
+    runner.write_report(tmp_path / "run.bag", tmp_path, metrics)
+    assert (tmp_path / "report.html").exists() and (tmp_path / "course.png").exists()
+    page = (tmp_path / "report.html").read_text()
+    assert '<tr data-key="status"><th>status</th><td>&quot;completed&quot;</td>' in page
+    assert not runner.parse(["default", "--out", str(tmp_path)]).no_report
+    assert runner.parse(["default", "--out", str(tmp_path), "--no-report"]).no_report
+
+
+def test_run_scenario_survives_a_failed_report(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    write_drive(tmp_path / "run.bag", with_truth=False)
+    runner.write_report(tmp_path / "run.bag", tmp_path, {"scenario_source": "default"})   # prints, does not raise
+    assert "run_scenario: no report" in capsys.readouterr().err and not (tmp_path / "report.html").exists()
