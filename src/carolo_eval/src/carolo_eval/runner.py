@@ -266,14 +266,14 @@ def run(a: argparse.Namespace) -> tuple[int, dict]:
 
 
 def write_report(bag: Path, out: Path, result: dict) -> None:
-    """The report beside metrics.json; a failure to draw it is reported, not the run's failure."""
-    from carolo_eval.report import ReportError
-    from carolo_eval.report_bag import report_from_bag
-
+    """The report beside metrics.json. Any failure to draw it (a bag without truth, matplotlib missing, a
+    bug in a plot) is printed and leaves the run's exit code alone: the metrics are what the run is judged by."""
     try:
+        from carolo_eval.report_bag import report_from_bag
+
         print(f"run_scenario: report -> {report_from_bag(bag, out, result)}", flush=True)
-    except (ReportError, ImportError) as e:
-        print(f"run_scenario: no report: {e}", file=sys.stderr)
+    except Exception as e:  # noqa: BLE001 - see above
+        print(f"run_scenario: no report: {type(e).__name__}: {e}", file=sys.stderr)
 
 
 def add_slam_cpu(result: dict, probe: CpuProbe) -> None:
