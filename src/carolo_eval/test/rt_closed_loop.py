@@ -50,8 +50,9 @@ class ClosedLoopTest(unittest.TestCase):
     def run_scenario(self, name: str, laps: int, rtf: float, sim_timeout: float = 0.0) -> tuple[dict, Path]:
         out = Path(tempfile.mkdtemp(prefix="closed_loop_"))
         self.addCleanup(shutil.rmtree, out, ignore_errors=True)
+        # --no-report: the directory is removed after the test, a report would be drawn for nothing
         cmd = ["rosrun", "carolo_eval", "run_scenario", name, "--laps", str(laps), "--out", str(out),
-               "--rtf", str(rtf)]
+               "--rtf", str(rtf), "--no-report"]
         if sim_timeout > 0:
             cmd += ["--sim-timeout", str(sim_timeout)]
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=1500)
