@@ -12,6 +12,7 @@
   <depend>carolo_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
+  <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
   <depend>move_base_msgs</depend>
   <exec_depend>actionlib</exec_depend>

@@ -13,6 +13,8 @@ min_points: 3              # points a line needs to be fitted
 use_map: true              # map goal first when a map is published
 map_fov: 2.0944            # rad: field of view of the map goal
 map_timeout: 10.0          # s: an older map is ignored
+obstacle_goal_margin: 1.2  # m (0-5): a goal this near (before or behind) a lidar point in the right lane goes left
+obstacle_timeout: 0.5      # s: older lidar points (scan, remapped to scan_filtered) are ignored
 # static (read once)
 goal_frame: odom
 base_frame: base_footprint

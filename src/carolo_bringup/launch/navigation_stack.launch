@@ -34,6 +34,7 @@
 
   <node pkg="posefinder" type="posefinder" name="posefinder" output="screen">
     <rosparam command="load" file="$(arg config_dir)/posefinder.yaml"/>
+    <remap from="scan" to="scan_filtered"/>
   </node>
 
   <include if="$(arg slam)" file="$(find carolo_slam)/launch/slam.launch">

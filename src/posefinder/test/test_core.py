@@ -371,3 +371,88 @@ def test_clock_jumping_back_does_not_freeze_the_prediction() -> None:
     assert goals and goals[0][0] <= 2 * TICK
     assert all(straight.lane_distance(g.x, g.y) < 1e-6 for _, g in goals)
     assert finder.prediction.stamp < 3.0
+
+
+# --- obstacles in the right lane: the goal moves to the left lane beside them ------------------
+
+def box_face(road: AnalyticRoad, s: float, lateral: tuple[float, float], n: int = 7) -> np.ndarray:
+    """The near face of a box across the road at middle-line arc s, from `lateral[0]` to
+    `lateral[1]` left of the middle line: what the lidar sees of it."""
+    return np.vstack([road.point(np.array([s]), off) for off in np.linspace(*lateral, n)])
+
+
+def middle_station(road: AnalyticRoad, x: float, y: float) -> tuple[float, float]:
+    """Middle-line arc length and left offset of a point (the road's own geometry, not the fit)."""
+    if road.k == 0.0:
+        return x, y
+    r = 1.0 / road.k
+    phi = math.atan2(x, r - y) if road.k > 0 else math.atan2(x, y - r)
+    return phi * abs(r), (abs(r) - math.hypot(x, y - r)) * math.copysign(1.0, road.k)
+
+
+VIEW_END = 2.55           # m of middle line the synthetic detection sees
+PLAIN_GOAL_S = 3.05       # ... plus max_extrapolation 0.5: where the goal lies on a straight
+
+
+@pytest.mark.parametrize("name", ["straight", "wide_left", "wide_right"])
+@pytest.mark.parametrize("face_s,lane", [(1.5, "right"), (2.0, "left"), (3.0, "left"), (4.1, "left"),
+                                          (4.6, "right"), (-0.5, "right")])
+def test_goal_goes_left_beside_an_obstacle_in_the_right_lane(name: str, face_s: float, lane: str) -> None:
+    """Goal about 3.05 m ahead (2.8-3.3 m of lane arc on the curves), obstacle_goal_margin 1.2 m:
+    a box face in the right lane less than the margin before or behind the goal puts the goal on
+    the left-lane centre at the same arc; one 1.5 m ahead (the goal past it by more than the
+    margin), one 4.6 m ahead and one behind the robot leave it on the right-lane centre."""
+    road = AnalyticRoad(ROADS[name])
+    finder = PoseFinder(Params())
+    robot = road.lane_pose(0.0)
+    finder.update_road(road.road(robot), robot, 0.0)
+    plain = finder.goal(robot, 0.0)
+    finder.update_obstacles(box_face(road, face_s, (-0.6, -0.3)), 0.0)
+    goal = finder.goal(robot, 0.1)
+    s_plain, off_plain = middle_station(road, plain.x, plain.y)
+    s_goal, off_goal = middle_station(road, goal.x, goal.y)
+    assert off_plain == pytest.approx(-W / 2, abs=1e-6)
+    assert off_goal == pytest.approx(W / 2 if lane == "left" else -W / 2, abs=1e-6)
+    assert s_goal == pytest.approx(s_plain, abs=0.15)  # the same stretch of road (arcs of each lane)
+    assert math.remainder(goal.yaw - road.heading(s_goal), 2 * math.pi) == pytest.approx(0.0, abs=1e-6)
+
+
+def test_margin_is_measured_from_the_goal_along_the_lane() -> None:
+    """Straight road: the goal at 3.05 m goes left exactly while the face lies in (1.85, 4.25)."""
+    road = AnalyticRoad(0.0)
+    robot = road.lane_pose(0.0)
+    for face_s in np.arange(1.0, 5.0, 0.05):
+        finder = PoseFinder(Params())
+        finder.update_road(road.road(robot), robot, 0.0)
+        finder.update_obstacles(box_face(road, float(face_s), (-0.6, -0.3)), 0.0)
+        left = finder.goal(robot, 0.1).y > 0.0
+        assert left == (abs(PLAIN_GOAL_S - face_s) < 1.2), face_s
+
+
+@pytest.mark.parametrize("lateral,why", [((0.3, 0.6), "left lane"), ((-1.4, -1.0), "beside the road")])
+def test_obstacles_outside_the_right_lane_leave_the_goal(lateral: tuple[float, float], why: str) -> None:
+    road = AnalyticRoad(0.0)
+    finder = PoseFinder(Params())
+    robot = road.lane_pose(0.0)
+    finder.update_road(road.road(robot), robot, 0.0)
+    plain = finder.goal(robot, 0.0)
+    finder.update_obstacles(box_face(road, 3.0, lateral), 0.0)
+    goal = finder.goal(robot, 0.1)
+    assert (goal.x, goal.y) == pytest.approx((plain.x, plain.y)), why
+
+
+def test_stale_or_disabled_obstacles_leave_the_goal() -> None:
+    """Lidar points older than obstacle_timeout, or obstacle_goal_margin 0, change nothing; NaN
+    points are dropped."""
+    road = AnalyticRoad(0.0)
+    robot = road.lane_pose(0.0)
+    face = np.vstack([box_face(road, 3.0, (-0.6, -0.3)), [[np.nan, -0.45]]])
+    for p, now in ((Params(obstacle_timeout=0.5), 0.6), (Params(obstacle_goal_margin=0.0), 0.1)):
+        finder = PoseFinder(p)
+        finder.update_road(road.road(robot), robot, 0.0)
+        plain = finder.goal(robot, 0.0)
+        finder.update_obstacles(face, 0.0)
+        assert finder.goal(robot, now).y == pytest.approx(plain.y)
+    finder = PoseFinder(Params())
+    finder.update_obstacles(face, 0.0)
+    assert finder.obstacles.shape == (7, 2)

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from posefinder.geometry import CirclePath, LinePath, Pose2D, fit_circle, fit_line
+from posefinder.geometry import Circle, CirclePath, Line, LinePath, Pose2D, fit_circle, fit_line
 
 
 def arc(cx: float, cy: float, r: float, a0: float, a1: float, n: int = 40) -> np.ndarray:
@@ -100,3 +100,36 @@ def test_line_path_goal_at_distance() -> None:
     g = right.goal(0.0, 0.0, 2.5)
     assert math.hypot(g.x, g.y) == pytest.approx(2.5)
     assert g.x < 0 and g.y == pytest.approx(1.5)
+
+
+@pytest.mark.parametrize("ccw", [True, False])
+def test_circle_stations_against_placed_points(ccw: bool) -> None:
+    """Points placed at known arc lengths (within ±πr) and left offsets from a circular path about
+    (1, -2), r 2.5, come back as those stations."""
+    c = Circle(1.0, -2.0, 2.5)
+    path = CirclePath(c, ccw)
+    sign = 1.0 if ccw else -1.0
+    phi0 = 0.7
+    x, y = c.cx + c.r * math.cos(phi0), c.cy + c.r * math.sin(phi0)
+    along = np.array([-3.0, -0.2, 0.0, 1.1, 4.0, 7.5])
+    left = np.array([0.3, -0.45, 0.0, 1.2, -0.9, 0.05])
+    phi = phi0 + sign * along / c.r
+    radius = c.r - sign * left  # left of ccw travel is towards the centre
+    pts = np.column_stack([c.cx + radius * np.cos(phi), c.cy + radius * np.sin(phi)])
+    got_along, got_left = path.stations(x + 0.3 * math.cos(phi0), y + 0.3 * math.sin(phi0), pts)
+    np.testing.assert_allclose(got_along, along, atol=1e-9)
+    np.testing.assert_allclose(got_left, left, atol=1e-9)
+
+
+def test_line_stations_against_placed_points() -> None:
+    """Travel along a line through (2, 1) heading 120°: stations of points placed by hand."""
+    h = math.radians(120.0)
+    d, n = np.array([math.cos(h), math.sin(h)]), np.array([-math.sin(h), math.cos(h)])  # n: left of travel
+    path = LinePath(Line(2.0, 1.0, float(d[0]), float(d[1])))
+    robot = np.array([2.0, 1.0]) + 0.5 * d - 0.2 * n  # off the line: its projection counts
+    along = np.array([-1.0, 0.0, 2.5, 6.0])
+    left = np.array([0.4, -0.45, 0.0, -1.3])
+    pts = robot + 0.2 * n + along[:, None] * d + left[:, None] * n
+    got_along, got_left = path.stations(float(robot[0]), float(robot[1]), pts)
+    np.testing.assert_allclose(got_along, along, atol=1e-9)
+    np.testing.assert_allclose(got_left, left, atol=1e-9)

@@ -5,6 +5,9 @@ Frames: road lines arrive in the robot frame (base_footprint) of their stamp; th
 odom pose of that stamp, so the prediction is kept in odom and stays valid while the robot moves
 (prediction from odometry) until `prediction_timeout` has passed without a new fit.
 
+The lidar's points (odom) move a goal that would lie at an obstacle in the right lane to the left
+lane (`lane_goal`), so that the plan changes lanes early enough at speed.
+
 `PoseFinder.step` is one tick of the node's goal timer: it says whether to send a goal, to cancel
 the navigator's goal (once per detection loss) or to do nothing; goals resume with the next fit."""
 from __future__ import annotations
@@ -50,6 +53,8 @@ class Params:
     use_map: bool = True             # map goal first when a map exists
     map_fov: float = 2.0944          # rad, field of view of the map goal (±60°)
     map_timeout: float = 10.0        # s; an older map is ignored
+    obstacle_goal_margin: float = 1.2  # m: a goal this near an obstacle in the right lane goes left (0: off)
+    obstacle_timeout: float = 0.5    # s; older obstacle points (the lidar's) are ignored
 
 
 @dataclass
@@ -215,9 +220,40 @@ def goal_distance(path: Path, reach: tuple[float, float] | None, robot: Pose2D, 
     return max(min(p.GoalDist, ahead), min(p.min_goal_dist, p.GoalDist))
 
 
-def goal_from_prediction(pred: Prediction, robot: Pose2D, p: Params) -> Goal | None:
+def obstacle_at_goal(path: Path, robot: Pose2D, dist: float, obstacles: np.ndarray, p: Params) -> bool:
+    """An obstacle stands in the right lane at the goal: the nearest obstacle point within
+    `lane_width`/2 of the lane centre, ahead of the robot, lies less than `obstacle_goal_margin`
+    before or behind the goal (the lidar sees only the near face: the margin behind it covers the
+    obstacle's depth and the clearance)."""
+    if p.obstacle_goal_margin <= 0.0 or obstacles.shape[0] == 0:
+        return False
+    along, lateral = path.stations(robot.x, robot.y, obstacles)
+    in_lane = (np.abs(lateral) < p.lane_width / 2) & (along > 0.0)
+    return bool(in_lane.any()) and abs(dist - float(along[in_lane].min())) < p.obstacle_goal_margin
+
+
+def lane_goal(path: Path, robot: Pose2D, dist: float, obstacles: np.ndarray, p: Params) -> Pose2D:
+    """The goal `dist` ahead on the right-lane centre, or `lane_width` left of it (the left-lane
+    centre) when an obstacle stands at it (`obstacle_at_goal`).
+
+    A goal at or beside an obstacle makes the plan squeeze past it and end there, and the lane
+    change starts only once the goal has moved beyond it, too late at speed. The left-lane goal
+    starts the lane change as soon as the obstacle is seen near the goal, without a goal beyond
+    the road the camera saw; once the goal is the margin past the obstacle, it returns to the
+    right lane and the robot merges back."""
+    goal = path.goal(robot.x, robot.y, dist, p.GoalAngle * math.pi)
+    if not obstacle_at_goal(path, robot, dist, obstacles, p):
+        return goal
+    return Pose2D(goal.x - p.lane_width * math.sin(goal.yaw), goal.y + p.lane_width * math.cos(goal.yaw), goal.yaw)
+
+
+def goal_from_prediction(pred: Prediction, robot: Pose2D, p: Params,
+                         obstacles: np.ndarray | None = None) -> Goal | None:
+    """The mean of the goals along each path of the prediction; `obstacles` (N×2, odom) move them
+    to the left lane beside an obstacle in the right lane (`lane_goal`)."""
     reach = pred.reach or (None,) * len(pred.paths)
-    goals = [pa.goal(robot.x, robot.y, goal_distance(pa, r, robot, p), p.GoalAngle * math.pi)
+    seen = np.zeros((0, 2)) if obstacles is None else obstacles
+    goals = [lane_goal(pa, robot, goal_distance(pa, r, robot, p), seen, p)
              for pa, r in zip(pred.paths, reach, strict=True)]
     g = mean_goal(goals)
     goal = Goal(g.x, g.y, g.yaw, pred.method)
@@ -236,6 +272,8 @@ class PoseFinder:
         self.last_road_result = "none"
         self.last_road_stamp: float | None = None
         self.engaged = False  # goals were issued since the start or the last cancel
+        self.obstacles = np.zeros((0, 2))  # the lidar's points in odom
+        self.obstacles_stamp = -math.inf
 
     def update_road(self, road: RoadInput, fit_pose: Pose2D, stamp: float) -> Prediction | None:
         pred = predict(road, fit_pose, stamp, self.params)
@@ -247,6 +285,15 @@ class PoseFinder:
 
     def update_map(self, grid: Grid, stamp: float) -> None:
         self.grid, self.grid_stamp = grid, stamp
+
+    def update_obstacles(self, points: np.ndarray, stamp: float) -> None:
+        """The lidar's points (N×2, odom) seen at `stamp`; NaN/inf rows are dropped."""
+        self.obstacles, self.obstacles_stamp = finite_points(points), stamp
+
+    def fresh_obstacles(self, now: float) -> np.ndarray:
+        if fresh(self.obstacles_stamp, now, self.params.obstacle_timeout):
+            return self.obstacles
+        return np.zeros((0, 2))
 
     def prediction_valid(self, now: float) -> bool:
         return self.prediction is not None and fresh(self.prediction.stamp, now, self.params.prediction_timeout)
@@ -295,6 +342,8 @@ class PoseFinder:
             self.prediction = None
         if self.grid is not None and self.grid_stamp - now > self.params.map_timeout:
             self.grid, self.grid_stamp = None, -math.inf
+        if self.obstacles_stamp - now > self.params.obstacle_timeout:
+            self.obstacles, self.obstacles_stamp = np.zeros((0, 2)), -math.inf
 
     def goal(self, robot: Pose2D, now: float, odom_to_map: Pose2D | None = None) -> Goal | None:
         """The goal in odom for the robot's odom pose at `now`; `odom_to_map` is the pose of the
@@ -302,7 +351,7 @@ class PoseFinder:
         p = self.params
         fitted = None
         if self.prediction_valid(now):
-            fitted = goal_from_prediction(self.prediction, robot, p)
+            fitted = goal_from_prediction(self.prediction, robot, p, self.fresh_obstacles(now))
         mapped = self._map_goal(robot, now, odom_to_map)
         return mapped or fitted
 

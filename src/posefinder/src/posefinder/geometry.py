@@ -158,6 +158,17 @@ class CirclePath:
         dphi = wrap_angle(math.atan2(py - c.cy, px - c.cx) - math.atan2(y - c.cy, x - c.cx))
         return sign * dphi * c.r
 
+    def stations(self, x: float, y: float, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Per point (N×2): the arc length along the travel from the projection of (x, y) to the
+        point's projection, in (−πr, πr], and its offset from the circle, + to the left of travel."""
+        c = self.circle
+        sign = 1.0 if self.ccw else -1.0
+        pts = np.asarray(points, float).reshape(-1, 2)
+        phi = np.arctan2(pts[:, 1] - c.cy, pts[:, 0] - c.cx) - math.atan2(y - c.cy, x - c.cx)
+        dphi = np.angle(np.exp(1j * phi))
+        radial = np.hypot(pts[:, 0] - c.cx, pts[:, 1] - c.cy) - c.r
+        return sign * dphi * c.r, -sign * radial
+
     def sample(self, x: float, y: float, length: float, step: float = 0.1) -> np.ndarray:
         c = self.circle
         sign = 1.0 if self.ccw else -1.0
@@ -198,6 +209,15 @@ class LinePath:
         """Distance along the travel from the projection of (x, y) to that of (px, py)."""
         ln = self.line
         return (px - x) * ln.dx + (py - y) * ln.dy
+
+    def stations(self, x: float, y: float, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Per point (N×2): the distance along the travel from the projection of (x, y) and the
+        offset from the line, + to the left of travel."""
+        ln = self.line
+        pts = np.asarray(points, float).reshape(-1, 2)
+        along = (pts[:, 0] - x) * ln.dx + (pts[:, 1] - y) * ln.dy
+        lateral = ln.dx * (pts[:, 1] - ln.py) - ln.dy * (pts[:, 0] - ln.px)
+        return along, lateral
 
     def sample(self, x: float, y: float, length: float, step: float = 0.1) -> np.ndarray:
         ln = self.line

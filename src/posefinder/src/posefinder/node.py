@@ -15,6 +15,7 @@ from geometry_msgs.msg import PoseStamped, Quaternion
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import OccupancyGrid
 from nav_msgs.msg import Path as PathMsg
+from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 
 from carolo_msgs.msg import Road as RoadMsg
@@ -52,6 +53,17 @@ def road_input(msg: RoadMsg) -> RoadInput:
                      float(msg.laneWidthLeft), float(msg.laneWidthRight))
 
 
+def scan_points(msg: LaserScan, max_range: float) -> np.ndarray | None:
+    """The scan's points (N×2) in its own frame within [range_min, min(range_max, max_range)];
+    None for a scan whose angles are not finite or whose increment is zero."""
+    if not all(np.isfinite([msg.angle_min, msg.angle_increment])) or msg.angle_increment == 0.0:
+        return None
+    ranges = np.asarray(msg.ranges, float)
+    angles = msg.angle_min + msg.angle_increment * np.arange(ranges.size)
+    keep = np.isfinite(ranges) & (ranges >= msg.range_min) & (ranges <= min(msg.range_max, max_range))
+    return np.column_stack([ranges[keep] * np.cos(angles[keep]), ranges[keep] * np.sin(angles[keep])])
+
+
 def grid_of(msg: OccupancyGrid) -> Grid | None:
     info = msg.info
     if info.width * info.height != len(msg.data) or info.resolution <= 0:
@@ -62,7 +74,8 @@ def grid_of(msg: OccupancyGrid) -> Grid | None:
 
 
 class PoseFinderNode:
-    """In: roadDetection/road, map (optional), tf odom → base_footprint (the EKF's odometry).
+    """In: roadDetection/road, scan (the lidar: obstacles in the lane), map (optional), tf odom →
+    base_footprint (the EKF's odometry).
     Out: goals to the move_base action at `rate`; ~goal (PoseStamped), ~prediction (Path),
     ~method (String) for rviz and tests."""
 
@@ -85,6 +98,7 @@ class PoseFinderNode:
         self.reconfigure = Server(PoseFinderConfig, checked(self.validate_reconfigure, self.apply_params))
         rospy.Subscriber("roadDetection/road", RoadMsg, self.on_road, queue_size=2)
         rospy.Subscriber("map", OccupancyGrid, self.on_map, queue_size=1)
+        rospy.Subscriber("scan", LaserScan, self.on_scan, queue_size=1)
 
     def validate_reconfigure(self, config: dict[str, Any]) -> Params:
         return params.finder_params(config.get, PoseFinderConfig)
@@ -118,6 +132,20 @@ class PoseFinderNode:
             return
         with self.lock:
             self.finder.update_road(road_input(msg), fit_pose, msg.header.stamp.to_sec())
+
+    def on_scan(self, msg: LaserScan) -> None:
+        with self.lock:
+            reach = self.finder.params.GoalDist + self.finder.params.obstacle_goal_margin
+        points = scan_points(msg, reach)
+        if points is None:
+            rospy.logwarn_throttle(WARN_PERIOD, f"posefinder: scan with angle_min {msg.angle_min} and "
+                                   f"angle_increment {msg.angle_increment}; dropped")
+            return
+        sensor = self.lookup(self.goal_frame, msg.header.frame_id, msg.header.stamp)
+        if sensor is None:
+            return
+        with self.lock:
+            self.finder.update_obstacles(sensor.to_parent(points), msg.header.stamp.to_sec())
 
     def on_map(self, msg: OccupancyGrid) -> None:
         grid = grid_of(msg)
