@@ -31,17 +31,19 @@ GlobalPlanner:
 
 TebLocalPlannerROS:
   odom_topic: odometry/filtered
-  max_global_plan_lookahead_dist: 2.5
+  # 4.0: at 1.2 m/s the band must hold the whole lane change past an obstacle (about 2.9 m at
+  # max_lateral_acc); with 2.5 it began straight and turned late, and the robot stood in front of the
+  # first obstacle of `tight` (issue 14, README).
+  max_global_plan_lookahead_dist: 4.0
   global_plan_viapoint_sep: 0.3
   weight_viapoint: 10.0
   dt_ref: 0.3
   dt_hysteresis: 0.1
   # robot_drive names the robot config's drive section (carolo_description loads the config at /robot):
-  # its limits fill the ones unset here and bound the ones set. max_vel_x 0.9, below the ArloBot's 1.2:
-  # at 1.2 two of seven closed-loop laps failed in a fresh clone (issue 14, README); remove it to drive at
-  # the robot's top speed. The speed profile slows for bends and to stop by the goal (the end of the road seen).
+  # its limits fill the ones unset here and bound the ones set: max_vel_x is unset, the robot's top speed
+  # (the ArloBot's 1.2 m/s); set it (or sim_nav.launch max_vel_x:=...) to drive slower. The speed profile
+  # slows for bends and to stop by the goal (the end of the road seen).
   robot_drive: /robot/drive
-  max_vel_x: 0.9
   max_lateral_acc: 1.0
   curvature_window: 1.2
   speed_profile_horizon: 6.0
