@@ -36,8 +36,11 @@ SEEDS ?= 1-10
 SWEEP_LAPS ?= 2
 OBSTACLES ?= right
 COURSE_OPTIONS ?=
+# SWEEP_OUT=dir keeps the runs there; RESUME=1 takes the runs already in it (same laps) as they are
+SWEEP_OUT ?=
+RESUME ?=
 sweep: build
-	@bash tools/run.sh rosrun carolo_eval speed_sweep --speeds $(SPEEDS) --seeds $(SEEDS) --obstacles $(OBSTACLES) --laps $(SWEEP_LAPS) --course-options="$(COURSE_OPTIONS)"
+	@bash tools/run.sh rosrun carolo_eval speed_sweep --speeds $(SPEEDS) --seeds $(SEEDS) --obstacles $(OBSTACLES) --laps $(SWEEP_LAPS) --course-options="$(COURSE_OPTIONS)" $(if $(SWEEP_OUT),--out $(SWEEP_OUT)) $(if $(RESUME),--resume)
 
 lint: bootstrap
 	@bash tools/run.sh ruff check src tests tools

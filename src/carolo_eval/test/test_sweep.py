@@ -57,3 +57,32 @@ def test_course_generator_arguments_and_cli() -> None:
         parse(["--laps", "0"])
     with pytest.raises(SystemExit):
         parse(["--speeds", "0"])
+    with pytest.raises(SystemExit):
+        parse(["--resume"])  # nothing to resume without --out
+    assert parse(["--resume", "--out", "/tmp/x"]).resume
+
+
+def test_resume_takes_finished_runs_with_the_same_laps(tmp_path, monkeypatch) -> None:
+    """A run directory with metrics.json of as many laps is taken as it is (run_scenario is not started);
+    one of another lap count, or none at all, is run."""
+    import json
+
+    import carolo_eval.sweep as sweep
+    course = Course(7, "right")
+    started: list[list[str]] = []
+
+    def fake_run(cmd, **kwargs):
+        started.append(cmd)
+        raise RuntimeError("not to be run")
+
+    monkeypatch.setattr(sweep.subprocess, "run", fake_run)
+    run_dir = sweep.run_dir_of(course, 1.2, tmp_path)
+    run_dir.mkdir()
+    (run_dir / "metrics.json").write_text(json.dumps({**run(speed=1.05), "laps_requested": 1}))
+    assert sweep.run_one(course, 1.2, 1.0, tmp_path, laps=1, resume=True)["mean_speed_mps"] == 1.05
+    assert not started
+    for laps, resume in ((2, True), (1, False)):
+        with pytest.raises(RuntimeError):
+            sweep.run_one(course, 1.2, 1.0, tmp_path, laps=laps, resume=resume)
+    assert len(started) == 2
+    assert sweep.finished_run(tmp_path / "missing", 1) is None

@@ -86,13 +86,28 @@ def markdown_table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def run_one(course: Course, speed: float, rtf: float, out: Path, laps: int = 1) -> dict:
+def run_dir_of(course: Course, speed: float, out: Path) -> Path:
+    return out / f"v{speed}_seed{course.seed}_{course.obstacles}"
+
+
+def finished_run(run_dir: Path, laps: int) -> dict | None:
+    """The metrics of a run already in `run_dir` with the same number of laps (a resumed sweep), else None."""
+    metrics = run_dir / "metrics.json"
+    if not metrics.exists():
+        return None
+    m = json.loads(metrics.read_text())
+    return m if m.get("laps_requested") == laps else None
+
+
+def run_one(course: Course, speed: float, rtf: float, out: Path, laps: int = 1, resume: bool = False) -> dict:
     """Generate the course, run `laps` laps at `speed`; the metrics (status 'failed' if run_scenario could
-    not start)."""
+    not start). With `resume`, a run already in `out` with as many laps is taken as it is."""
+    run_dir = run_dir_of(course, speed, out)
+    if resume and (done := finished_run(run_dir, laps)) is not None:
+        return done
     course_dir = out / f"seed{course.seed}_{course.obstacles}"
     subprocess.run(["rosrun", "carolo_course", "random_scenario", *course.generator_args(), "--out", str(course_dir)],
                    check=True, capture_output=True, text=True)
-    run_dir = out / f"v{speed}_seed{course.seed}_{course.obstacles}"
     proc = subprocess.run(["rosrun", "carolo_eval", "run_scenario", str(course_dir / "scenario.yaml"),
                            "--laps", str(laps), "--rtf", str(rtf), "--out", str(run_dir), "--no-bag",
                            "--arg", f"max_vel_x:={speed}"],
@@ -112,6 +127,7 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
     ap.add_argument("--laps", type=int, default=2, help="laps per run (default 2: the free-drive score needs 120 s)")
     ap.add_argument("--rtf", type=float, default=1.0, help="real-time factor (default 1: the robot's rates)")
     ap.add_argument("--out", type=Path, default=None, help="directory of the runs (default: a temporary one)")
+    ap.add_argument("--resume", action="store_true", help="take the runs already in --out (same laps) as they are")
     ap.add_argument("--course-options", default="", help="more random_scenario options, one string "
                     "(e.g. \"--min-radius 1.5 --s-bends tight --obstacles-in-curves\")")
     a = ap.parse_args(argv)
@@ -122,6 +138,8 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
         ap.error(str(e))
     if a.laps < 1:
         ap.error("--laps must be at least 1")
+    if a.resume and a.out is None:
+        ap.error("--resume needs --out (the directory of the runs to resume)")
     if any(v <= 0 for v in a.speeds):
         ap.error("--speeds must be positive")
     return a
