@@ -60,6 +60,9 @@ def test_course_generator_arguments_and_cli() -> None:
     with pytest.raises(SystemExit):
         parse(["--resume"])  # nothing to resume without --out
     assert parse(["--resume", "--out", "/tmp/x"]).resume
+    assert parse([]).result == "speed_sweep" and parse(["--result", "sweep_hard"]).result == "sweep_hard"
+    with pytest.raises(SystemExit):
+        parse(["--result", "../elsewhere"])
 
 
 def test_resume_takes_finished_runs_with_the_same_laps(tmp_path, monkeypatch) -> None:

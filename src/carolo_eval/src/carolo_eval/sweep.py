@@ -128,6 +128,8 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
     ap.add_argument("--rtf", type=float, default=1.0, help="real-time factor (default 1: the robot's rates)")
     ap.add_argument("--out", type=Path, default=None, help="directory of the runs (default: a temporary one)")
     ap.add_argument("--resume", action="store_true", help="take the runs already in --out (same laps) as they are")
+    ap.add_argument("--result", default="speed_sweep",
+                    help="name of the result in bench-results (default speed_sweep: bench-results/speed_sweep.json)")
     ap.add_argument("--course-options", default="", help="more random_scenario options, one string "
                     "(e.g. \"--min-radius 1.5 --s-bends tight --obstacles-in-curves\")")
     a = ap.parse_args(argv)
@@ -138,6 +140,8 @@ def parse(argv: list[str] | None = None) -> argparse.Namespace:
         ap.error(str(e))
     if a.laps < 1:
         ap.error("--laps must be at least 1")
+    if not a.result or "/" in a.result:
+        ap.error(f"--result {a.result!r}: a file name without a directory")
     if a.resume and a.out is None:
         ap.error("--resume needs --out (the directory of the runs to resume)")
     if any(v <= 0 for v in a.speeds):
