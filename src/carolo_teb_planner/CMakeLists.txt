@@ -6,7 +6,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CATKIN_DEPS carolo_nav_core carolo_costmap carolo_params roscpp geometry_msgs nav_msgs std_msgs tf2 tf2_ros
-  tf2_geometry_msgs)
+  tf2_geometry_msgs dynamic_reconfigure)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 # Debian's pluginlib is the ament-built one: a CMake target, not a catkin component.
 find_package(pluginlib REQUIRED)
@@ -14,6 +14,9 @@ find_package(Ceres REQUIRED)
 find_package(Eigen3 REQUIRED)
 # Debian's libyaml-cpp-dev ships a CMake config with the target yaml-cpp.
 find_package(yaml-cpp REQUIRED)
+# Live tuning: teb_local_planner's reconfigure names (the plugin's server; the header
+# carolo_teb_planner/TebLocalPlannerReconfigureConfig.h).
+generate_dynamic_reconfigure_options(cfg/TebLocalPlannerReconfigure.cfg)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES carolo_teb_planner_core carolo_teb_planner carolo_teb_planner_yaml
@@ -30,7 +33,8 @@ add_library(carolo_teb_planner_core
   src/obstacles.cpp
   src/feasibility.cpp
   src/speed_profile.cpp
-  src/teb_planner.cpp)
+  src/teb_planner.cpp
+  src/teb_reconfigure.cpp)
 target_link_libraries(carolo_teb_planner_core Ceres::ceres)
 target_compile_options(carolo_teb_planner_core PRIVATE -Wall -Wextra)
 
@@ -44,7 +48,7 @@ target_compile_options(carolo_teb_planner_yaml PRIVATE -Wall -Wextra)
 # The plugin: adapts carolo_costmap::Costmap2DROS, the parameter server and the global plan to the core.
 add_library(carolo_teb_planner src/teb_local_planner_ros.cpp)
 target_link_libraries(carolo_teb_planner carolo_teb_planner_core ${catkin_LIBRARIES} pluginlib::pluginlib)
-add_dependencies(carolo_teb_planner ${catkin_EXPORTED_TARGETS})
+add_dependencies(carolo_teb_planner ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 install(TARGETS carolo_teb_planner_core carolo_teb_planner carolo_teb_planner_yaml
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -75,9 +79,17 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_teb_params carolo_teb_planner_core carolo_teb_planner_yaml yaml-cpp gtest_main)
   target_compile_definitions(test_teb_params PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}"
     CAROLO_ROBOT_YAML="${CAROLO_ROBOT_YAML}")
+  # A reconfigure request onto the configuration in use: checked like the parameters, refused whole.
+  catkin_add_gtest(test_teb_reconfigure test/test_teb_reconfigure.cpp)
+  target_link_libraries(test_teb_reconfigure carolo_teb_planner_core carolo_teb_planner_yaml gtest_main)
+  target_compile_definitions(test_teb_reconfigure PRIVATE CAROLO_NAVIGATION_YAML="${CAROLO_NAVIGATION_YAML}"
+    CAROLO_ROBOT_YAML="${CAROLO_ROBOT_YAML}")
 
   # The plugin's initialize on a parameter server: a bad value stops it with the parameter's name.
   find_package(rostest REQUIRED)
   add_rostest_gtest(rt_teb_plugin_params test/teb_plugin_params.test test/rt_teb_plugin_params.cpp)
   target_link_libraries(rt_teb_plugin_params carolo_teb_planner ${catkin_LIBRARIES})
+  # dynamic_reconfigure on the running plugin: a value set is used, a bad one refused and read back.
+  add_rostest_gtest(rt_teb_reconfigure test/teb_reconfigure.test test/rt_teb_reconfigure.cpp)
+  target_link_libraries(rt_teb_reconfigure carolo_teb_planner ${catkin_LIBRARIES})
 endif()

@@ -19,6 +19,8 @@
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>pluginlib</depend>
+  <!-- the plugin's reconfigure server (cfg/TebLocalPlannerReconfigure.cfg) -->
+  <depend>dynamic_reconfigure</depend>
   <!-- ceres is linked (shared library) and Eigen is in the public headers -->
   <depend>libceres-dev</depend>
   <depend>eigen</depend>

@@ -1,9 +1,11 @@
 #include "carolo_teb_planner/teb_local_planner_ros.h"
 #include "carolo_teb_planner/goal_approach.h"
 #include "carolo_teb_planner/read_teb_config.h"
+#include "carolo_teb_planner/teb_reconfigure.h"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,7 @@
 #include <carolo_costmap/costmap_2d_ros.h>
 #include <carolo_costmap/costmap_snapshot.h>
 #include <carolo_params/params.h>
+#include <dynamic_reconfigure/Config.h>
 #include <nav_msgs/Path.h>
 #include <std_msgs/Float64.h>
 #include <tf2/utils.h>
@@ -67,6 +70,43 @@ class RosParams {
   ros::NodeHandle nh_;
 };
 
+// A reconfigure request's values by name (the generated Config's message form).
+ReconfigureValues valuesOf(const TebLocalPlannerReconfigureConfig& config) {
+  dynamic_reconfigure::Config msg;
+  config.__toMessage__(msg);
+  ReconfigureValues values;
+  for (const auto& b : msg.bools) values[b.name] = static_cast<bool>(b.value);
+  for (const auto& i : msg.ints) values[i.name] = static_cast<int>(i.value);
+  for (const auto& d : msg.doubles) values[d.name] = d.value;
+  return values;
+}
+
+// The generated Config holding c's values.
+TebLocalPlannerReconfigureConfig configOf(const TebConfig& c) {
+  dynamic_reconfigure::Config msg;
+  for (const auto& [name, value] : reconfigureValues(c)) {
+    if (const bool* b = std::get_if<bool>(&value)) {
+      dynamic_reconfigure::BoolParameter p;
+      p.name = name;
+      p.value = *b;
+      msg.bools.push_back(p);
+    } else if (const int* i = std::get_if<int>(&value)) {
+      dynamic_reconfigure::IntParameter p;
+      p.name = name;
+      p.value = *i;
+      msg.ints.push_back(p);
+    } else {
+      dynamic_reconfigure::DoubleParameter p;
+      p.name = name;
+      p.value = std::get<double>(value);
+      msg.doubles.push_back(p);
+    }
+  }
+  TebLocalPlannerReconfigureConfig config = TebLocalPlannerReconfigureConfig::__getDefault__();
+  config.__fromMessage__(msg);
+  return config;
+}
+
 }  // namespace
 
 TebConfig readTebConfig(const ros::NodeHandle& nh) {
@@ -88,7 +128,8 @@ void TebLocalPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, carol
     if (!ros::NodeHandle(drive_ns).hasParam("max_linear_velocity"))
       throw carolo_params::ParameterError("parameter '" + nh.resolveName("robot_drive") + "' = '" + drive_ns +
                                           "': no robot config there (max_linear_velocity unset)");
-    applyDriveLimits(config, RosParams(nh), readDriveLimits(RosParams(ros::NodeHandle(drive_ns))));
+    drive_ = readDriveLimits(RosParams(ros::NodeHandle(drive_ns)));
+    applyDriveLimits(config, RosParams(nh), *drive_);
   }
   // The navigator's controller period, for the acceleration limits of the command.
   const double controller_frequency =
@@ -96,12 +137,61 @@ void TebLocalPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, carol
   control_period_ = 1.0 / controller_frequency;
   const std::string odom_topic = carolo_params::read<std::string>(nh, "odom_topic", "odom");
   planner_ = std::make_unique<TebPlanner>(config);
+  param_ns_ = nh.getNamespace();
+  {
+    std::lock_guard<std::mutex> lock(config_mutex_);
+    accepted_config_ = config;
+    config_pending_ = false;
+  }
+  // The .cfg offers exactly the names reconfigured() knows (a programming error otherwise).
+  {
+    const ReconfigureValues cfg_values = valuesOf(ReconfigureConfig::__getDefault__());
+    const auto& names = reconfigurableParameters();
+    for (const auto& entry : cfg_values)
+      if (std::find(names.begin(), names.end(), entry.first) == names.end())
+        throw std::logic_error("TebLocalPlannerReconfigure.cfg offers '" + entry.first +
+                               "', which reconfigured() lacks");
+    if (cfg_values.size() != names.size())
+      throw std::logic_error("TebLocalPlannerReconfigure.cfg lacks names reconfigured() knows");
+  }
+  // The server starts from the configuration in use (the .cfg's defaults never override the
+  // parameters), then the callback is set (it is called at once with that configuration).
+  reconfigure_server_ = std::make_unique<dynamic_reconfigure::Server<ReconfigureConfig>>(reconfigure_server_mutex_, nh);
+  reconfigure_server_->updateConfig(configOf(config));
+  reconfigure_server_->setCallback([this](ReconfigureConfig& c, uint32_t level) { reconfigureCallback(c, level); });
   odom_sub_ = ros::NodeHandle().subscribe(odom_topic, 5, &TebLocalPlannerROS::odomCallback, this);
   local_plan_pub_ = nh.advertise<nav_msgs::Path>("local_plan", 1);
   speed_limit_pub_ = nh.advertise<std_msgs::Float64>("speed_limit", 1);
   ROS_INFO("%s: max_vel_x %.2f, max_vel_theta %.2f, acc_lim_x %.2f, lookahead %.2f m, odom from %s",
            nh.getNamespace().c_str(), config.max_vel_x, config.max_vel_theta, config.acc_lim_x,
            config.max_global_plan_lookahead_dist, odom_sub_.getTopic().c_str());
+}
+
+void TebLocalPlannerROS::reconfigureCallback(ReconfigureConfig& config, uint32_t /*level*/) {
+  std::lock_guard<std::mutex> lock(config_mutex_);
+  try {
+    accepted_config_ = reconfigured(accepted_config_, valuesOf(config), drive_ ? &*drive_ : nullptr, param_ns_);
+    config_pending_ = true;
+  } catch (const carolo_params::ParameterError& e) {
+    ROS_WARN("%s: reconfigure rejected: %s; keeping the old values", param_ns_.c_str(), e.what());
+    // The server stores and publishes the config the callback leaves (and answers the request with
+    // it): the values in force go back. (updateConfig here would be overwritten by the request.)
+    config = configOf(accepted_config_);
+  }
+}
+
+TebConfig TebLocalPlannerROS::acceptedConfig() const {
+  std::lock_guard<std::mutex> lock(config_mutex_);
+  return accepted_config_;
+}
+
+void TebLocalPlannerROS::applyAcceptedConfig() {
+  std::lock_guard<std::mutex> lock(config_mutex_);
+  if (!config_pending_ || !planner_) return;
+  planner_->setConfig(accepted_config_);
+  config_pending_ = false;
+  ROS_INFO("%s: reconfigured: max_vel_x %.2f, acc_lim_x %.2f, lookahead %.2f m", param_ns_.c_str(),
+           accepted_config_.max_vel_x, accepted_config_.acc_lim_x, accepted_config_.max_global_plan_lookahead_dist);
 }
 
 void TebLocalPlannerROS::odomCallback(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -169,6 +259,7 @@ bool TebLocalPlannerROS::setPlan(const std::vector<geometry_msgs::PoseStamped>& 
 
 bool TebLocalPlannerROS::computeVelocityCommands(geometry_msgs::Twist& cmd_vel) {
   cmd_vel = geometry_msgs::Twist();
+  applyAcceptedConfig();
   if (!planner_ || !have_plan_) {
     ROS_WARN_THROTTLE(1.0, "%s: no plan to follow", name_.c_str());
     return false;

@@ -13,6 +13,12 @@ using carolo_nav_core::CostGridView;
 
 TebPlanner::TebPlanner(const TebConfig& config) : config_(config) {}
 
+void TebPlanner::setConfig(const TebConfig& config) {
+  config_ = config;
+  band_ = TimedElasticBand();
+  have_goal_ = false;
+}
+
 void TebPlanner::reset() {
   band_ = TimedElasticBand();
   have_goal_ = false;

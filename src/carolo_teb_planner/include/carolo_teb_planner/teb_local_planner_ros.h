@@ -4,15 +4,20 @@
 
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <carolo_costmap/costmap_snapshot.h>
+#include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <boost/thread/recursive_mutex.hpp>
 
 #include "carolo_nav_core/base_local_planner.h"
+#include "carolo_teb_planner/TebLocalPlannerReconfigureConfig.h"
+#include "carolo_teb_planner/read_teb_config.h"
 #include "carolo_teb_planner/teb_planner.h"
 
 namespace carolo_teb_planner {
@@ -27,10 +32,20 @@ class TebLocalPlannerROS : public carolo_nav_core::BaseLocalPlanner {
   bool setPlan(const std::vector<geometry_msgs::PoseStamped>& plan) override;
   std::vector<geometry_msgs::PoseStamped> localPlan() const override;
   void reset() override;
-  // The configuration in use (after initialize): the parameters bounded by the robot's drive.
+  // The configuration in use (after initialize): the parameters bounded by the robot's drive. A
+  // reconfigure request accepted since the last computeVelocityCommands is not in use yet.
   const TebConfig& config() const { return planner_->config(); }
+  // The last configuration accepted (from the parameters or dynamic_reconfigure), thread-safe.
+  TebConfig acceptedConfig() const;
 
  private:
+  using ReconfigureConfig = carolo_teb_planner::TebLocalPlannerReconfigureConfig;
+  // dynamic_reconfigure's callback (the spinner's thread): checks the request (reconfigured(),
+  // teb_reconfigure.h) and hands it to the control thread; a bad one is refused with a warning and
+  // the previous values go back to the server.
+  void reconfigureCallback(ReconfigureConfig& config, uint32_t level);
+  // In the control thread: takes an accepted reconfiguration into the planner.
+  void applyAcceptedConfig();
   void odomCallback(const nav_msgs::Odometry::ConstPtr& msg);
   Velocity robotVelocity();
   void publishLocalPlan(const std::string& frame);
@@ -53,6 +68,16 @@ class TebLocalPlannerROS : public carolo_nav_core::BaseLocalPlanner {
   ros::Time odom_stamp_;
   Velocity last_cmd_;
   std::vector<geometry_msgs::PoseStamped> local_plan_;
+
+  // Live tuning: the server below ~<name>, its mutex (also held by updateConfig), the drive that
+  // bounds a request, the accepted configuration and whether the planner has it yet.
+  boost::recursive_mutex reconfigure_server_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<ReconfigureConfig>> reconfigure_server_;
+  std::optional<DriveLimits> drive_;
+  std::string param_ns_;
+  mutable std::mutex config_mutex_;
+  TebConfig accepted_config_;
+  bool config_pending_ = false;
 };
 
 // Reads teb_local_planner's parameters below nh (read_teb_config.h); throws

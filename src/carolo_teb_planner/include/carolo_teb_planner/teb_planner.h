@@ -37,6 +37,9 @@ class TebPlanner {
  public:
   explicit TebPlanner(const TebConfig& config = TebConfig());
   const TebConfig& config() const { return config_; }
+  // A new (checked) configuration, from the next plan() on: the band is re-initialised from the plan
+  // (its sampling may have changed); the command history and the oscillation guard stay.
+  void setConfig(const TebConfig& config);
 
   PlanResult plan(const PlanRequest& request);
   const TimedElasticBand& band() const { return band_; }
