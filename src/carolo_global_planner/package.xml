@@ -16,6 +16,8 @@
   <depend>tf2</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>pluginlib</depend>
+  <!-- the plugin's reconfigure server (cfg/GlobalPlanner.cfg) -->
+  <depend>dynamic_reconfigure</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>carolo_testing</test_depend>
