@@ -27,6 +27,8 @@
   <exec_depend>roslib</exec_depend>
   <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <!-- scripts/save_config reads a node's namespace from the parameter server -->
+  <exec_depend>rosparam</exec_depend>
   <exec_depend>tf2_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
