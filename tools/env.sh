@@ -8,6 +8,12 @@ export PATH="/usr/bin:/bin:$PATH"
 export ROS_PYTHON_VERSION=3
 export ROS_LOG_DIR="${ROS_LOG_DIR:-$_ws/logs/ros}"
 export PYTHONDONTWRITEBYTECODE=1
+# The network (README "Network"): the master and every node listen on loopback only. On a robot of
+# several machines, CAROLO_ROS_IP names this machine's address on the robot's network instead.
+# ROS_HOSTNAME is cleared because rospy prefers it to ROS_IP; the master URI follows ROS_IP unless set.
+export ROS_IP="${CAROLO_ROS_IP:-127.0.0.1}"
+unset ROS_HOSTNAME
+export ROS_MASTER_URI="${ROS_MASTER_URI:-http://$ROS_IP:11311}"
 if [ "${1:-run}" = "run" ]; then
   if [ -f "$_ws/devel/setup.bash" ]; then
     # shellcheck disable=SC1091

@@ -27,7 +27,7 @@ import rospkg
 import rospy
 from carolo_course.track import CourseError, load_scenario
 from carolo_testing.bench_util import node_pid, process_cpu_seconds
-from carolo_testing.session import free_port
+from carolo_testing.session import free_port, ros_ip, use_ros_ip
 from std_msgs.msg import String
 
 from carolo_eval.feed import RUN_INFO, TRUTH, WINDOW
@@ -161,7 +161,8 @@ class Process:
 def start_core(out: Path, timeout: float = 30.0) -> Process:
     """roscore on a free port, /use_sim_time set: the evaluation (and its bag) subscribes before the
     launch starts the simulator, so it misses nothing of the run's beginning."""
-    uri = f"http://127.0.0.1:{free_port()}"
+    use_ros_ip(os.environ)  # the core, the launch (its env is ours) and this node listen on loopback
+    uri = f"http://{ros_ip()}:{free_port()}"
     os.environ["ROS_MASTER_URI"] = uri
     core = Process(["roscore", "-p", uri.rsplit(":", 1)[1]], out / "roscore.log")
     deadline = time.monotonic() + timeout

@@ -11,19 +11,36 @@ from pathlib import Path
 import rosgraph
 
 
+LOOPBACK = "127.0.0.1"
+
+
+def ros_ip() -> str:
+    """The address the master and the nodes listen on: loopback unless CAROLO_ROS_IP names the robot's
+    address on a network of several machines (README "Network")."""
+    return os.environ.get("CAROLO_ROS_IP") or LOOPBACK
+
+
+def use_ros_ip(env: dict[str, str]) -> dict[str, str]:
+    """`env` with ROS_IP = ros_ip() and no ROS_HOSTNAME (rospy would prefer it to ROS_IP); returns it."""
+    env["ROS_IP"] = ros_ip()
+    env.pop("ROS_HOSTNAME", None)
+    return env
+
+
 def free_port() -> int:
     with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
+        s.bind((ros_ip(), 0))
         return s.getsockname()[1]
 
 
 class LaunchSession:
-    """`roslaunch` in a subprocess with its own master; stops it (SIGINT, then SIGKILL) on exit."""
+    """`roslaunch` in a subprocess with its own master (listening on ros_ip()); stops it (SIGINT, then SIGKILL) on exit."""
 
     def __init__(self, package: str, launch: str, args: dict[str, str], log: Path | None = None) -> None:
         self.port = free_port()
-        self.uri = f"http://127.0.0.1:{self.port}"
+        self.uri = f"http://{ros_ip()}:{self.port}"
         cmd = ["roslaunch", "-p", str(self.port), package, launch] + [f"{k}:={v}" for k, v in args.items()]
+        use_ros_ip(os.environ)  # this process's own node (a test's rospy) listens where the launch does
         env = dict(os.environ, ROS_MASTER_URI=self.uri)
         self.log = open(log, "w") if log else subprocess.DEVNULL  # noqa: SIM115 - closed in stop()
         self.proc = subprocess.Popen(cmd, env=env, stdout=self.log, stderr=subprocess.STDOUT,
