@@ -14,6 +14,7 @@ from carolo_localization.ekf import (
     VYAW,
     YAW,
     ControlParams,
+    MAX_STAMP_AHEAD,
     FilterParams,
     LocalizationFilter,
     Measurement,
@@ -198,6 +199,16 @@ def test_forecast_does_not_make_delayed_data_late() -> None:
     assert not report.rejections and report.fused == 1
     assert f.time == 0.1 and f.output_time == 0.1
     assert f.ekf.state[X] == pytest.approx(0.1, abs=1e-6)
+
+
+def test_a_stamp_far_ahead_of_its_arrival_is_rejected_and_does_not_block_its_source() -> None:
+    """Issue 15's fuzz case: one odometry message stamped in 2096 made every later one "not newer"."""
+    f = make_filter()
+    assert f.enqueue(twist(1.0, 1.0, 0.0), arrival=1.0) is None
+    rejection = f.enqueue(twist(4.0e9, 1.0, 0.0), arrival=1.1)
+    assert rejection is not None and "ahead of its arrival" in rejection.reason
+    assert f.enqueue(twist(1.2, 1.0, 0.0), arrival=1.2) is None   # the source goes on
+    assert f.enqueue(twist(1.2 + MAX_STAMP_AHEAD - 0.01, 1.0, 0.0), arrival=1.2) is None   # skew within bounds
 
 
 def test_out_of_order_without_smoothing_is_rejected_with_reason() -> None:

@@ -47,6 +47,9 @@ CONTROL_VARIABLES = ("vx", "vy", "vz", "vroll", "vpitch", "vyaw")
 CONTROL_TO_STATE = {0: VX, 1: VY, 5: VYAW}
 
 # A timeout forecast is integrated in steps of this length [s], at most FORECAST_MAX_STEPS of them.
+# s a measurement's stamp may lie ahead of its arrival: clocks of machines kept in step by chrony
+# differ by milliseconds; a stamp further ahead is a driver's fault (issue 15's fuzz harness)
+MAX_STAMP_AHEAD = 1.0
 FORECAST_STEP = 0.02
 # A source's stamps further apart than this many of its usual periods (a running mean) count as a gap.
 GAP_PERIODS = 5.0
@@ -281,9 +284,17 @@ class LocalizationFilter:
 
     # -- inputs -------------------------------------------------------------------------------
     def enqueue(self, m: Measurement, arrival: float | None = None) -> Rejection | None:
-        """Queue m for the next cycle; a message not newer than its source's previous one is rejected."""
+        """Queue m for the next cycle; a message not newer than its source's previous one is rejected,
+        and so is one stamped more than MAX_STAMP_AHEAD s after its `arrival` (it would otherwise
+        become the previous stamp and every later, correct message of its source would be rejected)."""
         previous = self._last_stamp_by_source.get(m.source)
         self._last_arrival_by_source[m.source] = m.stamp if arrival is None else arrival
+        if arrival is not None and m.stamp > arrival + MAX_STAMP_AHEAD:
+            return Rejection(
+                m.source,
+                m.stamp,
+                f"stamp {m.stamp:.4f} is {m.stamp - arrival:.1f} s ahead of its arrival ({arrival:.4f})",
+            )
         if previous is not None and m.stamp <= previous:
             return Rejection(
                 m.source,
