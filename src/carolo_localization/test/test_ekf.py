@@ -8,13 +8,13 @@ import numpy as np
 import pytest
 from carolo_localization.ekf import (
     AX,
+    MAX_STAMP_AHEAD,
     STATE_SIZE,
     VX,
     VY,
     VYAW,
     YAW,
     ControlParams,
-    MAX_STAMP_AHEAD,
     FilterParams,
     LocalizationFilter,
     Measurement,
