@@ -10,7 +10,6 @@ from pathlib import Path
 
 import rosgraph
 
-
 LOOPBACK = "127.0.0.1"
 
 
@@ -34,12 +33,13 @@ def free_port() -> int:
 
 
 class LaunchSession:
-    """`roslaunch` in a subprocess with its own master (listening on ros_ip()); stops it (SIGINT, then SIGKILL) on exit."""
+    """`roslaunch` in a subprocess with its own master (on ros_ip()); stops it (SIGINT, then SIGKILL) on exit."""
 
     def __init__(self, package: str, launch: str, args: dict[str, str], log: Path | None = None) -> None:
         self.port = free_port()
         self.uri = f"http://{ros_ip()}:{self.port}"
-        cmd = ["roslaunch", "-p", str(self.port), package, launch] + [f"{k}:={v}" for k, v in args.items()]
+        where = [package, launch] if package else [launch]  # no package: `launch` is a file's path
+        cmd = ["roslaunch", "-p", str(self.port), *where] + [f"{k}:={v}" for k, v in args.items()]
         use_ros_ip(os.environ)  # this process's own node (a test's rospy) listens where the launch does
         env = dict(os.environ, ROS_MASTER_URI=self.uri)
         self.log = open(log, "w") if log else subprocess.DEVNULL  # noqa: SIM115 - closed in stop()
