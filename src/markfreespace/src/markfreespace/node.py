@@ -18,6 +18,9 @@ from markfreespace.cfg import MarkFreeSpaceConfig
 from markfreespace.ros_io import disc_cloud, road_from_msg, transform_matrix, xyz_cloud
 
 WARN_PERIOD = 5.0
+# s a stamp may lie ahead of the clock: tf has nothing newer than now, and a lookup about 2e9 s ahead
+# (a stamp in 2096, issue 15's fuzz harness) killed the node inside tf2 (SIGSEGV)
+MAX_STAMP_AHEAD = 10.0
 
 
 class MarkFreeSpaceNode:
@@ -60,12 +63,17 @@ class MarkFreeSpaceNode:
 
     def _lookup(self, source_frame: str, source_time: rospy.Time,
                 target_time: rospy.Time) -> np.ndarray | None:
+        ahead = max(source_time, target_time).to_sec() - rospy.get_time()
+        if ahead > MAX_STAMP_AHEAD:
+            rospy.logwarn_throttle(WARN_PERIOD, "markfreespace: stamp of '%s' is %.0f s ahead of the clock; "
+                                   "scan skipped", source_frame, ahead)
+            return None
         try:
             transform = self.tf_buffer.lookup_transform_full(
                 self.robot_frame, target_time, source_frame, source_time, self.fixed_frame,
                 rospy.Duration(self.transform_timeout))
-        except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
-                tf2_ros.ExtrapolationException) as error:
+        except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException,
+                tf2_ros.InvalidArgumentException) as error:  # the last: an empty frame_id
             rospy.logwarn_throttle(
                 WARN_PERIOD, "markfreespace: no transform %s@%.3f -> %s@%.3f via %s: %s; scan skipped",
                 source_frame, source_time.to_sec(), self.robot_frame, target_time.to_sec(), self.fixed_frame,
@@ -91,9 +99,10 @@ class MarkFreeSpaceNode:
         with self.lock:
             road_msg = self.road_msg
             params = self.params
-        if not np.isfinite(scan.angle_increment) or scan.angle_increment == 0.0:
-            rospy.logwarn_throttle(WARN_PERIOD, "markfreespace: scan in '%s' has angle_increment %s; skipped",
-                                   scan.header.frame_id, scan.angle_increment)
+        if not np.isfinite([scan.angle_min, scan.angle_increment]).all() or scan.angle_increment == 0.0:
+            # a NaN angle_min made every point NaN (issue 15's fuzz harness)
+            rospy.logwarn_throttle(WARN_PERIOD, "markfreespace: scan in '%s' has angle_min %s, angle_increment %s; "
+                                   "skipped", scan.header.frame_id, scan.angle_min, scan.angle_increment)
             return
         lidar, invalid = core.scan_points(scan.ranges, scan.angle_min, scan.angle_increment, scan.range_min,
                                           scan.range_max)

@@ -27,6 +27,9 @@ from posefinder.geometry import Pose2D
 from posefinder.map_goal import Grid
 
 WARN_PERIOD = 5.0
+# s a stamp may lie ahead of the clock: tf has nothing newer than now, and a lookup about 2e9 s ahead
+# (a stamp in 2096, issue 15's fuzz harness) killed the node inside tf2 (SIGSEGV)
+MAX_STAMP_AHEAD = 10.0
 PATH_PREVIEW = 6.0  # m of predicted lane centre published for rviz
 
 
@@ -115,9 +118,15 @@ class PoseFinderNode:
             self.timer_rate = rate
 
     def lookup(self, target: str, source: str, stamp: rospy.Time) -> Pose2D | None:
+        ahead = stamp.to_sec() - rospy.get_time()
+        if ahead > MAX_STAMP_AHEAD:
+            rospy.logwarn_throttle(WARN_PERIOD, f"posefinder: stamp {stamp.to_sec():.3f} of '{source}' is "
+                                   f"{ahead:.0f} s ahead of the clock; dropped")
+            return None
         try:
             return pose_of(self.tf_buffer.lookup_transform(target, source, stamp, rospy.Duration(self.tf_timeout)))
-        except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException) as e:
+        except (tf2_ros.LookupException, tf2_ros.ConnectivityException, tf2_ros.ExtrapolationException,
+                tf2_ros.InvalidArgumentException) as e:  # the last: an empty frame_id
             rospy.logwarn_throttle(WARN_PERIOD, f"posefinder: no transform {target} -> {source} at "
                                    f"{stamp.to_sec():.3f}: {e}")
             return None

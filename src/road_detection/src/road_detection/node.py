@@ -75,7 +75,7 @@ class RoadDetectionNode:
             # would stall on this reader while it waits for time to advance
             tf = self.tf.lookup_transform(self.base_frame, img.header.frame_id, rospy.Time(0))
         except (tf2_ros.LookupException, tf2_ros.ExtrapolationException, tf2_ros.ConnectivityException,
-                tf2_ros.TimeoutException) as e:
+                tf2_ros.TimeoutException, tf2_ros.InvalidArgumentException) as e:  # the last: an empty frame_id
             rospy.logwarn_throttle(WARN_PERIOD, f"road_detection: no transform {self.base_frame} <- "
                                    f"'{img.header.frame_id}' (camera pose): {e}")
             return False
@@ -83,7 +83,8 @@ class RoadDetectionNode:
             self.detector = RoadDetector(np.array(info.K).reshape(3, 3), info.width, info.height,
                                          transform_matrix(tf), self.crop, self.tracker_params, self.threshold)
         except ValueError as e:
-            rospy.logerr_throttle(WARN_PERIOD, f"road_detection: cannot set up the ground lookup: {e}")
+            rospy.logerr_throttle(WARN_PERIOD, f"road_detection: cannot set up the ground lookup from "
+                                  f"camera/camera_info: {e}")
             return False
         self.detector_key = key
         lk = self.detector.lookup
