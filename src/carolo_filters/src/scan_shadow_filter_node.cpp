@@ -1,6 +1,7 @@
 // scan -> scan_filtered: removes mixed-pixel veil points (see carolo_filters::ShadowFilter).
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include <carolo_params/params.h>
 #include <ros/ros.h>
@@ -40,7 +41,25 @@ class ScanShadowFilterNode {
     return p;
   }
 
+  // The first of the scan's geometry fields that is NaN or infinite, or nullptr. Passed on, a NaN
+  // angle_min made every consumer's points NaN (issue 15's fuzz harness).
+  static const char* nonFiniteGeometry(const sensor_msgs::LaserScan& scan) {
+    const std::pair<const char*, float> fields[] = {{"angle_min", scan.angle_min},
+                                                     {"angle_max", scan.angle_max},
+                                                     {"range_min", scan.range_min},
+                                                     {"range_max", scan.range_max}};
+    for (const auto& [name, value] : fields) {
+      if (!std::isfinite(value)) return name;
+    }
+    return nullptr;
+  }
+
   void onScan(const sensor_msgs::LaserScanConstPtr& scan) {
+    if (const char* field = nonFiniteGeometry(*scan)) {
+      ROS_WARN_THROTTLE(5.0, "scan_shadow_filter: scan in frame '%s' has a non-finite %s; scan dropped",
+                        scan->header.frame_id.c_str(), field);
+      return;
+    }
     if (!std::isfinite(scan->angle_increment) || scan->angle_increment == 0.0f) {
       ROS_WARN_THROTTLE(5.0, "scan_shadow_filter: scan in frame '%s' has angle_increment %f; scan dropped",
                         scan->header.frame_id.c_str(), scan->angle_increment);
