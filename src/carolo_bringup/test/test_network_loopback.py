@@ -18,7 +18,7 @@ import pytest
 
 # the nodes of sim_nav.launch at its defaults (no SLAM, recorder or rviz), rosout included
 NODES = {"/rosout", "/simulator", "/robot_state_publisher", "/ekf_se", "/scan_shadow_filter", "/road_detection",
-         "/road_record_evaluation", "/markfreespace", "/move_base", "/posefinder"}
+         "/road_record_evaluation", "/markfreespace", "/move_base", "/posefinder", "/camera_renderer"}
 
 
 def require_ros() -> None:
