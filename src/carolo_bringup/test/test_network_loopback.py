@@ -86,18 +86,18 @@ def test_sim_nav_listens_on_loopback_but_for_roscpp_xmlrpc(tmp_path: Path, monke
         session.wait_for_master(timeout=60.0)
         uris = wait_for_nodes(session, timeout=180.0)
         sockets = listening_sockets(process_tree(session.proc.pid))
+        allowed = roscpp_xmlrpc_sockets(sockets, uris)   # while the processes run (their executables)
     listed = "\n".join(str(s) for s in sockets)
     assert any(s.port == session.port for s in sockets), f"the master's port {session.port} is not listed:\n{listed}"
     tcp_ports = {s.port for s in sockets if s.protocol == "tcp"}
     unlisted = {n: u for n, u in uris.items() if port_of(u) not in tcp_ports}
     assert not unlisted, f"nodes whose XML-RPC port is not among the sockets (not covered): {unlisted}\n{listed}"
-    allowed = roscpp_xmlrpc_sockets(sockets, uris)
     exposed = [s for s in sockets if not s.loopback and s not in allowed]
     print(f"{len(sockets)} listening sockets; roscpp XML-RPC on any address: {sorted(map(str, allowed))}")
     assert not exposed, "listening beyond loopback:\n" + "\n".join(map(str, exposed)) + f"\nall:\n{listed}"
 
 
-@pytest.mark.xfail(strict=True, reason="xmlrpcpp's XmlRpcSocket::bind binds INADDR_ANY: rosout's XML-RPC "
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason="xmlrpcpp's XmlRpcSocket::bind binds INADDR_ANY: rosout's XML-RPC "
                    "server listens on 0.0.0.0 whatever ROS_IP says")
 def test_roscpp_xmlrpc_binds_any_address(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """A bare roscore (rosmaster, roslaunch: rospy; rosout: roscpp) with the workspace's ROS_IP."""
