@@ -33,4 +33,5 @@
   <exec_depend>geometry_msgs</exec_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>carolo_testing</test_depend>
+  <test_depend>carolo_msgs</test_depend>
 </package>

@@ -97,8 +97,9 @@ def test_sim_nav_listens_on_loopback_but_for_roscpp_xmlrpc(tmp_path: Path, monke
     assert not exposed, "listening beyond loopback:\n" + "\n".join(map(str, exposed)) + f"\nall:\n{listed}"
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="xmlrpcpp's XmlRpcSocket::bind binds INADDR_ANY: rosout's XML-RPC "
-                   "server listens on 0.0.0.0 whatever ROS_IP says")
+@pytest.mark.xfail(strict=True, raises=AssertionError,
+                   reason="xmlrpcpp's XmlRpcSocket::bind binds INADDR_ANY: rosout's XML-RPC server listens on "
+                   "0.0.0.0 whatever ROS_IP says")
 def test_roscpp_xmlrpc_binds_any_address(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """A bare roscore (rosmaster, roslaunch: rospy; rosout: roscpp) with the workspace's ROS_IP."""
     require_ros()

@@ -45,9 +45,9 @@ class ScanShadowFilterNode {
   // angle_min made every consumer's points NaN (issue 15's fuzz harness).
   static const char* nonFiniteGeometry(const sensor_msgs::LaserScan& scan) {
     const std::pair<const char*, float> fields[] = {{"angle_min", scan.angle_min},
-                                                     {"angle_max", scan.angle_max},
-                                                     {"range_min", scan.range_min},
-                                                     {"range_max", scan.range_max}};
+                                                    {"angle_max", scan.angle_max},
+                                                    {"range_min", scan.range_min},
+                                                    {"range_max", scan.range_max}};
     for (const auto& [name, value] : fields) {
       if (!std::isfinite(value)) return name;
     }
