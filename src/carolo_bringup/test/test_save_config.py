@@ -31,17 +31,19 @@ def test_changed_values_are_edited_in_place_and_nothing_else() -> None:
     text, data = deployed()
     # the server's view after a reconfigure: every parameter, doubles where the file has ints
     values = dict(data["TebLocalPlannerROS"])
-    values.update({"max_vel_x": 0.8, "weight_obstacle": 150.0, "control_delay": 0.05, "max_samples": 60})
+    teb = data["TebLocalPlannerROS"]
+    values.update({"acc_lim_x": 0.8, "weight_obstacle": 150.0, "control_delay": 0.05, "max_samples": 60})
     values["min_obstacle_dist"] = float(values["min_obstacle_dist"])
     result = update_section(text, "TebLocalPlannerROS", values)
     changed = {k: (old, new) for k, old, new in result.changed}
-    assert changed == {"max_vel_x": (0.9, 0.8), "weight_obstacle": (200, 150.0), "control_delay": (0.1, 0.05)}
+    assert changed == {"acc_lim_x": (teb["acc_lim_x"], 0.8), "weight_obstacle": (teb["weight_obstacle"], 150.0),
+                       "control_delay": (teb["control_delay"], 0.05)}
     lines = differing_lines(text, result.text)
     assert len(lines) == 3
     new_lines = result.text.splitlines()
-    assert new_lines[lines[0]] == "  max_vel_x: 0.8"
+    assert "  acc_lim_x: 0.8" in [new_lines[i] for i in lines]
     new = yaml.safe_load(result.text)
-    assert new["TebLocalPlannerROS"]["max_vel_x"] == 0.8
+    assert new["TebLocalPlannerROS"]["acc_lim_x"] == 0.8
     assert new["TebLocalPlannerROS"]["weight_obstacle"] == 150.0
     # the other sections and the rest of this one read back as before
     assert new["GlobalPlanner"] == data["GlobalPlanner"]
