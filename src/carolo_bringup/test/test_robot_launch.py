@@ -68,7 +68,9 @@ def test_driver_topics_are_remapped_for_every_node() -> None:
     cfg = config("robot.launch", "scan_topic:=/lidar/scan", "cmd_vel_topic:=/base/cmd_vel")
     for node in cfg.nodes:
         remaps = dict(node.remap_args)
-        assert remaps["scan"] == "/lidar/scan" and remaps["cmd_vel"] == "/base/cmd_vel", node.name
+        # the PoseFinder reads the shadow filter's output, which is made from the driver's scan
+        scan = "scan_filtered" if node.name == "posefinder" else "/lidar/scan"
+        assert remaps["scan"] == scan and remaps["cmd_vel"] == "/base/cmd_vel", node.name
         assert remaps["imu/data"] == "imu/data"
 
 
