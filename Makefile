@@ -36,11 +36,13 @@ SEEDS ?= 1-10
 SWEEP_LAPS ?= 2
 OBSTACLES ?= right
 COURSE_OPTIONS ?=
-# SWEEP_OUT=dir keeps the runs there; RESUME=1 takes the runs already in it (same laps) as they are
+# SWEEP_OUT=dir keeps the runs there; RESUME=1 takes the runs already in it (same laps) as they are;
+# SWEEP_RESULT=name writes bench-results/<name>.json
 SWEEP_OUT ?=
 RESUME ?=
+SWEEP_RESULT ?= speed_sweep
 sweep: build
-	@bash tools/run.sh rosrun carolo_eval speed_sweep --speeds $(SPEEDS) --seeds $(SEEDS) --obstacles $(OBSTACLES) --laps $(SWEEP_LAPS) --course-options="$(COURSE_OPTIONS)" $(if $(SWEEP_OUT),--out $(SWEEP_OUT)) $(if $(RESUME),--resume)
+	@bash tools/run.sh rosrun carolo_eval speed_sweep --speeds $(SPEEDS) --seeds $(SEEDS) --obstacles $(OBSTACLES) --laps $(SWEEP_LAPS) --course-options="$(COURSE_OPTIONS)" --result $(SWEEP_RESULT) $(if $(SWEEP_OUT),--out $(SWEEP_OUT)) $(if $(RESUME),--resume)
 
 lint: bootstrap
 	@bash tools/run.sh ruff check src tests tools
