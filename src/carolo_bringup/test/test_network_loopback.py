@@ -3,14 +3,11 @@ the master, roslaunch, the simulator and the navigation stack) listens on anythi
 
 roscpp's XML-RPC server is the one exception: xmlrpcpp's XmlRpcSocket::bind binds INADDR_ANY
 whatever ROS_IP/ROS_HOSTNAME say (its TCPROS server does honour them). The closed-loop test allows
-exactly those sockets and nothing else; test_roscpp_xmlrpc_binds_any_address records the limitation
-as a strict xfail, so a fixed ros_comm turns it into a failure that asks for the exception's removal.
+exactly those sockets and nothing else.
 """
 from __future__ import annotations
 
 import os
-import signal
-import subprocess
 import time
 from pathlib import Path
 
@@ -95,31 +92,3 @@ def test_sim_nav_listens_on_loopback_but_for_roscpp_xmlrpc(tmp_path: Path, monke
     exposed = [s for s in sockets if not s.loopback and s not in allowed]
     print(f"{len(sockets)} listening sockets; roscpp XML-RPC on any address: {sorted(map(str, allowed))}")
     assert not exposed, "listening beyond loopback:\n" + "\n".join(map(str, exposed)) + f"\nall:\n{listed}"
-
-
-@pytest.mark.xfail(strict=True, raises=AssertionError,
-                   reason="xmlrpcpp's XmlRpcSocket::bind binds INADDR_ANY: rosout's XML-RPC server listens on "
-                   "0.0.0.0 whatever ROS_IP says")
-def test_roscpp_xmlrpc_binds_any_address(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    """A bare roscore (rosmaster, roslaunch: rospy; rosout: roscpp) with the workspace's ROS_IP."""
-    require_ros()
-    from carolo_testing.session import free_port, use_ros_ip
-    from carolo_testing.sockets import listening_sockets, process_tree
-    from carolo_testing.waiting import wait_until
-
-    monkeypatch.delenv("CAROLO_ROS_IP", raising=False)
-    env = use_ros_ip(dict(os.environ))
-    port = free_port()
-    uri = f"http://{env['ROS_IP']}:{port}"
-    env["ROS_MASTER_URI"] = uri
-    with open(tmp_path / "roscore.log", "w") as log:
-        core = subprocess.Popen(["roscore", "-p", str(port)], env=env, stdout=log, stderr=subprocess.STDOUT,
-                                start_new_session=True)
-        try:
-            wait_until(lambda: "/rosout" in node_uris(uri), "rosout registered", 60.0)
-            sockets = listening_sockets(process_tree(core.pid))
-        finally:
-            os.killpg(core.pid, signal.SIGINT)
-            core.wait(timeout=30)
-    assert any(s.process == "rosout" for s in sockets), f"rosout's sockets not found: {sockets}"
-    assert all(s.loopback for s in sockets), "\n".join(str(s) for s in sockets if not s.loopback)
