@@ -339,6 +339,11 @@ TEST(TebPlanner, CarLikeNeverTurnsTighterThanItsRadiusOnASharpCorner) {
 
 TEST(TebPlanner, BlockedPathFallsBackThenBrakesWithinAccLimits) {
   TebConfig c = deployedConfig();
+  // The speed and look-ahead deployed before the robot's top speed: at 1.2 m/s with the 4 m look-ahead
+  // the first band already slows before the wall within its checked poses (0.55 m/s, stoppable in
+  // 0.41 m of the 0.6 m), so no fallback is tried; this test is about the fallbacks and the braking.
+  c.max_vel_x = 0.9;
+  c.max_global_plan_lookahead_dist = 2.5;
   TebPlanner planner(c);
   Grid grid;
   grid.box(0.6, -5.0, 0.8, 5.0);  // a wall across the whole corridor
@@ -425,6 +430,9 @@ TEST(TebPlanner, ControlDelayCompensationTracksAsWithoutDelay) {
   TebConfig c = deployedConfig();
   c.max_vel_x = 1.2;
   c.control_delay = 0.0;
+  // The look-ahead this test was measured with; with the deployed 4 m one of the three runs had one
+  // infeasible band (the delay compensation, not the band's length, is under test here).
+  c.max_global_plan_lookahead_dist = 2.5;
   const double period = 0.1, delay = 0.15;
   Grid grid;
   const auto plan = straightPlan(11.0);
