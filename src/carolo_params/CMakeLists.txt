@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.10)
 project(carolo_params)
-find_package(catkin REQUIRED COMPONENTS roscpp xmlrpcpp)
+find_package(catkin REQUIRED COMPONENTS roscpp xmlrpcpp dynamic_reconfigure)
 catkin_python_setup()
-catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS roscpp xmlrpcpp)
+catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS roscpp xmlrpcpp dynamic_reconfigure)
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -11,6 +11,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>xmlrpcpp</depend>
+  <depend>dynamic_reconfigure</depend>
   <exec_depend>rospy</exec_depend>
   <test_depend>python3-pytest</test_depend>
 </package>

@@ -12,7 +12,7 @@
 #include <carolo_costmap/costmap_2d_ros.h>
 #include <carolo_costmap/costmap_snapshot.h>
 #include <carolo_params/params.h>
-#include <dynamic_reconfigure/Config.h>
+#include <carolo_params/reconfigure_config.h>
 #include <nav_msgs/Path.h>
 #include <tf2/utils.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -40,43 +40,6 @@ class RosParams {
   ros::NodeHandle nh_;
 };
 
-// A reconfigure request's values by name (the generated Config's message form).
-ReconfigureValues valuesOf(const GlobalPlannerConfig& config) {
-  dynamic_reconfigure::Config msg;
-  config.__toMessage__(msg);
-  ReconfigureValues values;
-  for (const auto& b : msg.bools) values[b.name] = static_cast<bool>(b.value);
-  for (const auto& i : msg.ints) values[i.name] = static_cast<int>(i.value);
-  for (const auto& d : msg.doubles) values[d.name] = d.value;
-  return values;
-}
-
-// The generated Config holding p's values.
-GlobalPlannerConfig configOf(const PlannerParams& p) {
-  dynamic_reconfigure::Config msg;
-  for (const auto& [name, value] : reconfigureValues(p)) {
-    if (const bool* b = std::get_if<bool>(&value)) {
-      dynamic_reconfigure::BoolParameter param;
-      param.name = name;
-      param.value = *b;
-      msg.bools.push_back(param);
-    } else if (const int* i = std::get_if<int>(&value)) {
-      dynamic_reconfigure::IntParameter param;
-      param.name = name;
-      param.value = *i;
-      msg.ints.push_back(param);
-    } else {
-      dynamic_reconfigure::DoubleParameter param;
-      param.name = name;
-      param.value = std::get<double>(value);
-      msg.doubles.push_back(param);
-    }
-  }
-  GlobalPlannerConfig config = GlobalPlannerConfig::__getDefault__();
-  config.__fromMessage__(msg);
-  return config;
-}
-
 }  // namespace
 
 PlannerParams readPlannerParams(const ros::NodeHandle& nh) {
@@ -103,7 +66,7 @@ void GlobalPlanner::initialize(std::string name, carolo_costmap::Costmap2DROS* c
   }
   // The .cfg offers exactly the names reconfigured() knows (a programming error otherwise).
   {
-    const ReconfigureValues cfg_values = valuesOf(GlobalPlannerConfig::__getDefault__());
+    const ReconfigureValues cfg_values = carolo_params::valuesOfConfig(GlobalPlannerConfig::__getDefault__());
     const auto& names = reconfigurableParameters();
     for (const auto& entry : cfg_values)
       if (std::find(names.begin(), names.end(), entry.first) == names.end())
@@ -114,7 +77,7 @@ void GlobalPlanner::initialize(std::string name, carolo_costmap::Costmap2DROS* c
   // callback is set (it is called at once with them).
   reconfigure_server_ =
       std::make_unique<dynamic_reconfigure::Server<GlobalPlannerConfig>>(reconfigure_server_mutex_, nh);
-  reconfigure_server_->updateConfig(configOf(params));
+  reconfigure_server_->updateConfig(carolo_params::configOfValues<GlobalPlannerConfig>(reconfigureValues(params)));
   reconfigure_server_->setCallback([this](GlobalPlannerConfig& c, uint32_t level) { reconfigureCallback(c, level); });
   ROS_INFO("%s: %s, neutral_cost %.1f, cost_factor %.2f, lethal_cost %d, allow_unknown %d, default_tolerance %.2f",
            nh.getNamespace().c_str(), params.use_dijkstra ? "Dijkstra" : "A*", params.neutral_cost, params.cost_factor,
@@ -124,13 +87,13 @@ void GlobalPlanner::initialize(std::string name, carolo_costmap::Costmap2DROS* c
 void GlobalPlanner::reconfigureCallback(GlobalPlannerConfig& config, uint32_t /*level*/) {
   std::lock_guard<std::mutex> lock(params_mutex_);
   try {
-    accepted_params_ = reconfigured(accepted_params_, valuesOf(config), param_ns_);
+    accepted_params_ = reconfigured(accepted_params_, carolo_params::valuesOfConfig(config), param_ns_);
     params_pending_ = true;
   } catch (const carolo_params::ParameterError& e) {
     ROS_WARN("%s: reconfigure rejected: %s; keeping the old values", param_ns_.c_str(), e.what());
     // The server stores and publishes the config the callback leaves (and answers the request with
     // it): the values in force go back. (updateConfig here would be overwritten by the request.)
-    config = configOf(accepted_params_);
+    config = carolo_params::configOfValues<GlobalPlannerConfig>(reconfigureValues(accepted_params_));
   }
 }
 

@@ -13,7 +13,7 @@
 #include <carolo_costmap/costmap_2d_ros.h>
 #include <carolo_costmap/costmap_snapshot.h>
 #include <carolo_params/params.h>
-#include <dynamic_reconfigure/Config.h>
+#include <carolo_params/reconfigure_config.h>
 #include <nav_msgs/Path.h>
 #include <std_msgs/Float64.h>
 #include <tf2/utils.h>
@@ -70,43 +70,6 @@ class RosParams {
   ros::NodeHandle nh_;
 };
 
-// A reconfigure request's values by name (the generated Config's message form).
-ReconfigureValues valuesOf(const TebLocalPlannerReconfigureConfig& config) {
-  dynamic_reconfigure::Config msg;
-  config.__toMessage__(msg);
-  ReconfigureValues values;
-  for (const auto& b : msg.bools) values[b.name] = static_cast<bool>(b.value);
-  for (const auto& i : msg.ints) values[i.name] = static_cast<int>(i.value);
-  for (const auto& d : msg.doubles) values[d.name] = d.value;
-  return values;
-}
-
-// The generated Config holding c's values.
-TebLocalPlannerReconfigureConfig configOf(const TebConfig& c) {
-  dynamic_reconfigure::Config msg;
-  for (const auto& [name, value] : reconfigureValues(c)) {
-    if (const bool* b = std::get_if<bool>(&value)) {
-      dynamic_reconfigure::BoolParameter p;
-      p.name = name;
-      p.value = *b;
-      msg.bools.push_back(p);
-    } else if (const int* i = std::get_if<int>(&value)) {
-      dynamic_reconfigure::IntParameter p;
-      p.name = name;
-      p.value = *i;
-      msg.ints.push_back(p);
-    } else {
-      dynamic_reconfigure::DoubleParameter p;
-      p.name = name;
-      p.value = std::get<double>(value);
-      msg.doubles.push_back(p);
-    }
-  }
-  TebLocalPlannerReconfigureConfig config = TebLocalPlannerReconfigureConfig::__getDefault__();
-  config.__fromMessage__(msg);
-  return config;
-}
-
 }  // namespace
 
 TebConfig readTebConfig(const ros::NodeHandle& nh) {
@@ -145,7 +108,7 @@ void TebLocalPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, carol
   }
   // The .cfg offers exactly the names reconfigured() knows (a programming error otherwise).
   {
-    const ReconfigureValues cfg_values = valuesOf(ReconfigureConfig::__getDefault__());
+    const ReconfigureValues cfg_values = carolo_params::valuesOfConfig(ReconfigureConfig::__getDefault__());
     const auto& names = reconfigurableParameters();
     for (const auto& entry : cfg_values)
       if (std::find(names.begin(), names.end(), entry.first) == names.end())
@@ -157,7 +120,8 @@ void TebLocalPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, carol
   // The server starts from the configuration in use (the .cfg's defaults never override the
   // parameters), then the callback is set (it is called at once with that configuration).
   reconfigure_server_ = std::make_unique<dynamic_reconfigure::Server<ReconfigureConfig>>(reconfigure_server_mutex_, nh);
-  reconfigure_server_->updateConfig(configOf(config));
+  reconfigure_server_->updateConfig(
+      carolo_params::configOfValues<TebLocalPlannerReconfigureConfig>(reconfigureValues(config)));
   reconfigure_server_->setCallback([this](ReconfigureConfig& c, uint32_t level) { reconfigureCallback(c, level); });
   odom_sub_ = ros::NodeHandle().subscribe(odom_topic, 5, &TebLocalPlannerROS::odomCallback, this);
   local_plan_pub_ = nh.advertise<nav_msgs::Path>("local_plan", 1);
@@ -170,13 +134,14 @@ void TebLocalPlannerROS::initialize(std::string name, tf2_ros::Buffer* tf, carol
 void TebLocalPlannerROS::reconfigureCallback(ReconfigureConfig& config, uint32_t /*level*/) {
   std::lock_guard<std::mutex> lock(config_mutex_);
   try {
-    accepted_config_ = reconfigured(accepted_config_, valuesOf(config), drive_ ? &*drive_ : nullptr, param_ns_);
+    accepted_config_ =
+        reconfigured(accepted_config_, carolo_params::valuesOfConfig(config), drive_ ? &*drive_ : nullptr, param_ns_);
     config_pending_ = true;
   } catch (const carolo_params::ParameterError& e) {
     ROS_WARN("%s: reconfigure rejected: %s; keeping the old values", param_ns_.c_str(), e.what());
     // The server stores and publishes the config the callback leaves (and answers the request with
     // it): the values in force go back. (updateConfig here would be overwritten by the request.)
-    config = configOf(accepted_config_);
+    config = carolo_params::configOfValues<TebLocalPlannerReconfigureConfig>(reconfigureValues(accepted_config_));
   }
 }
 

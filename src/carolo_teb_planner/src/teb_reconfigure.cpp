@@ -1,25 +1,17 @@
 #include "carolo_teb_planner/teb_reconfigure.h"
 
 #include <string>
-#include <type_traits>
-#include <variant>
 #include <vector>
 
-#include <carolo_params/check.h>
+#include <carolo_params/reconfigure_fields.h>
 
 namespace carolo_teb_planner {
 
 namespace {
 
-using Member = std::variant<bool TebConfig::*, int TebConfig::*, double TebConfig::*>;
-struct Entry {
-  const char* name;
-  Member member;
-};
-
 // The reconfigurable members, in the order of the .cfg. The robot's geometry (footprint, wheelbase,
 // min_turning_radius, cmd_angle_instead_rotvel) is not tuned at run time.
-const Entry kEntries[] = {
+const carolo_params::ReconfigureField<TebConfig> kEntries[] = {
     // Trajectory
     {"dt_ref", &TebConfig::dt_ref},
     {"dt_hysteresis", &TebConfig::dt_hysteresis},
@@ -70,12 +62,6 @@ const Entry kEntries[] = {
     {"oscillation_recovery", &TebConfig::oscillation_recovery},
 };
 
-const Entry* find(const std::string& name) {
-  for (const Entry& e : kEntries)
-    if (name == e.name) return &e;
-  return nullptr;
-}
-
 // applyDriveLimits's parameter source for a request: every limit counts as set (a request carries all
 // values), so one above the drive is refused instead of replaced.
 struct AllSet {
@@ -87,43 +73,18 @@ struct AllSet {
 }  // namespace
 
 const std::vector<std::string>& reconfigurableParameters() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const Entry& e : kEntries) n.emplace_back(e.name);
-    return n;
-  }();
+  static const std::vector<std::string> names = carolo_params::fieldNames(kEntries);
   return names;
 }
 
 ReconfigureValues reconfigureValues(const TebConfig& c) {
-  ReconfigureValues values;
-  for (const Entry& e : kEntries)
-    std::visit([&](auto member) { values[e.name] = ReconfigureValue(c.*member); }, e.member);
-  return values;
+  return carolo_params::fieldValues(c, kEntries);
 }
 
 TebConfig reconfigured(const TebConfig& current, const ReconfigureValues& values, const DriveLimits* drive,
                        const std::string& prefix) {
-  const auto full = [&](const std::string& name) { return prefix.empty() ? name : prefix + "/" + name; };
   TebConfig c = current;
-  for (const auto& entry : values) {
-    const std::string& name = entry.first;
-    const ReconfigureValue& value = entry.second;
-    const Entry* e = find(name);
-    if (!e) throw carolo_params::ParameterError("parameter '" + full(name) + "' is not reconfigurable");
-    std::visit(
-        [&](auto member) {
-          using T = std::decay_t<decltype(c.*member)>;
-          if (const T* v = std::get_if<T>(&value)) {
-            c.*member = *v;
-          } else if (std::is_same_v<T, double> && std::holds_alternative<int>(value)) {
-            c.*member = static_cast<T>(std::get<int>(value));
-          } else {
-            throw carolo_params::ParameterError("parameter '" + full(name) + "' has the wrong type");
-          }
-        },
-        e->member);
-  }
+  carolo_params::setFields(c, values, kEntries, prefix);
   c.check(prefix);
   if (drive) applyDriveLimits(c, AllSet{prefix}, *drive);
   return c;

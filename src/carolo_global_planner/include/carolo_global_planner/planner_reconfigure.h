@@ -4,17 +4,17 @@
 // carolo_params::ParameterError and leaves the current parameters as they are.
 #pragma once
 
-#include <map>
 #include <string>
-#include <variant>
 #include <vector>
+
+#include <carolo_params/reconfigure_fields.h>
 
 #include "carolo_global_planner/grid_planner.h"
 
 namespace carolo_global_planner {
 
-using ReconfigureValue = std::variant<bool, int, double>;
-using ReconfigureValues = std::map<std::string, ReconfigureValue>;
+using carolo_params::ReconfigureValue;
+using carolo_params::ReconfigureValues;
 
 // The names GlobalPlanner.cfg offers.
 const std::vector<std::string>& reconfigurableParameters();

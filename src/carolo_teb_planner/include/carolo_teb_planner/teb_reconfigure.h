@@ -5,18 +5,18 @@
 // configuration as it is.
 #pragma once
 
-#include <map>
 #include <string>
-#include <variant>
 #include <vector>
+
+#include <carolo_params/reconfigure_fields.h>
 
 #include "carolo_teb_planner/read_teb_config.h"
 #include "carolo_teb_planner/teb_config.h"
 
 namespace carolo_teb_planner {
 
-using ReconfigureValue = std::variant<bool, int, double>;
-using ReconfigureValues = std::map<std::string, ReconfigureValue>;
+using carolo_params::ReconfigureValue;
+using carolo_params::ReconfigureValues;
 
 // The names TebLocalPlannerReconfigure.cfg offers (teb_local_planner's, plus the speed profile's).
 const std::vector<std::string>& reconfigurableParameters();
