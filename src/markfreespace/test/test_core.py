@@ -91,7 +91,7 @@ def test_on_right_lane_uses_the_middle_and_right_lines() -> None:
 
 def test_dynamic_discs_point_by_point() -> None:
     road = straight_road()
-    params = core.Params(InflPointDistance=0.5, ClearPointDistance=0.5)
+    params = core.Params(InflPointDistance=0.5, ClearPointDistance=0.5, ObstacleApproach=0.0, LineExtension=0.0)
     obstacles = np.array([[1.0, 0.0], [1.02, 0.05], [1.0, 0.9], [1.0, -0.8], [3.0, 0.0], [1.6, -0.2]])
     discs = core.dynamic_discs(road, obstacles, params)
     left_r = WIDTH + WIDTH * 0.5
@@ -213,9 +213,86 @@ def test_off_road_band_lies_right_of_the_right_border(road_fn) -> None:
 def test_obstacle_zones_open_the_left_lane_not_the_off_road_side(road_fn) -> None:
     road = road_fn()
     obstacle = np.array([[1.2, road.right.y(np.array([1.2]))[0] + 0.3]])  # 0.3 m left of the right border
-    discs = core.dynamic_discs(road, obstacle, core.Params())
+    discs = core.dynamic_discs(road, obstacle, core.Params(ObstacleApproach=0.0))  # the zone alone
     zones = (discs.max_cost == 0) & np.isclose(discs.radius, 1.2)
     assert zones.sum() == 1
     lateral = _lateral_from(road.right, _rim(discs, zones))
     assert lateral.min() >= -0.03  # a tangent disc of a curve stays within a few cm of it
     assert lateral.max() == pytest.approx(2.4, abs=0.05)  # the whole left lane around the obstacle
+
+
+def _border_arc(line: core.Line, pts: np.ndarray) -> np.ndarray:
+    """Arc length along a densely sampled line from its x_min to the foot point of each point."""
+    xs = np.linspace(line.x_min, line.x_max, 20001)
+    curve = np.column_stack([xs, line.y(xs)])
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(curve, axis=0).T))])
+    return arc[np.argmin(np.linalg.norm(pts[:, None, :] - curve[None, :, :], axis=2), axis=1)]
+
+
+def _long_straight() -> core.Road:
+    return straight_road(0.0, 3.0)
+
+
+@pytest.mark.parametrize("road_fn", [_long_straight, curved_road])
+@pytest.mark.parametrize("clear_distance,approach,backs", [(0.5, 1.5, (0.5, 1.0, 1.5)), (0.4, 1.0, (0.4, 0.8)),
+                                                            (0.0, 1.5, (1.5,)), (0.5, 0.0, ())])
+def test_obstacle_zones_reach_back_along_the_road(road_fn, clear_distance: float, approach: float,
+                                                   backs: tuple[float, ...]) -> None:
+    """One obstacle point 0.3 m left of the right border at x = 2.3: its zone (rim on the border)
+    and one copy every ClearPointDistance (ObstacleApproach when 0) of border arc back up to
+    ObstacleApproach, each as far from the border as the zone; together they free the left-lane
+    centre (1.35 m left of the border) from the last copy's reach to past the obstacle, and never
+    the off-road side. Arcs and distances against a densely sampled border."""
+    road = road_fn()
+    obstacle = np.array([[2.3, road.right.y(np.array([2.3]))[0] + 0.3]])
+    params = core.Params(ClearPointDistance=clear_distance, ObstacleApproach=approach)
+    discs = core.dynamic_discs(road, obstacle, params)
+    zones = (discs.max_cost == 0) & np.isclose(discs.radius, 1.2)
+    centres = discs.xy[zones]
+    assert len(centres) == 1 + len(backs)
+    lateral = _lateral_from(road.right, centres)
+    np.testing.assert_allclose(lateral, 1.2, atol=2e-3)
+    arcs = _border_arc(road.right, centres)
+    np.testing.assert_allclose(arcs[0] - arcs[1:], backs, atol=5e-3)
+    assert _lateral_from(road.right, _rim(discs, zones, 180)).min() >= -0.03
+    # the left-lane centre, 1.35 m left of the border: inside a zone from the last copy's reach
+    # (sqrt(1.2^2 - 0.15^2) = 1.19 m of arc before it) to past the obstacle
+    xs = np.linspace(road.right.x_min, road.right.x_max, 3001)
+    border = np.column_stack([xs, road.right.y(xs)])
+    lane = border + road.right.left_normal(xs) * 1.35
+    lane_arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(border, axis=0).T))])
+    inside = (np.linalg.norm(lane[:, None, :] - centres[None, :, :], axis=2) <= 1.2).any(axis=1)
+    reach = arcs[0] - (backs[-1] if backs else 0.0) - 1.19
+    wanted = (lane_arc > reach + 0.05) & (lane_arc < arcs[0] + 1.1)
+    assert inside[wanted].all()
+    # and not much before it (on the curve's inside a lane point is nearer the centres than its border arc)
+    assert not inside[lane_arc < reach - 0.4].any()
+
+
+def test_obstacle_zones_reach_back_no_further_than_the_border_was_seen() -> None:
+    """An obstacle 1.0 m along a border detected from x = 0: copies at 0.5 and 1.0 m back (the second
+    at the domain's start), none for 1.5 m."""
+    road = straight_road(0.0, 3.0)
+    discs = core.dynamic_discs(road, np.array([[1.0, -0.15]]), core.Params())
+    centres = discs.xy[(discs.max_cost == 0) & np.isclose(discs.radius, 1.2)]
+    np.testing.assert_allclose(sorted(centres[:, 0]), [0.0, 0.5, 1.0], atol=1e-9)
+
+
+def test_obstacles_beyond_the_seen_lines_count_on_the_end_tangents() -> None:
+    """Straight road seen to x = 2.0: points 0.5 m beyond (right-lane centre, left lane, off the
+    road) are told apart with LineExtension 1.0, none counts beyond 3.0 or with 0. On the curve
+    y = c + 0.1 x^2 seen to x = 1.0 (tangent slope 0.2 there), a point at x = 1.8 counts when it lies
+    between the tangents (right border -0.45 + 0.1 + 0.2 * 0.8 = -0.19, middle 0.71)."""
+    road = straight_road()
+    pts = np.array([[2.5, 0.0], [2.5, 0.9], [2.5, -0.9], [3.1, 0.0]])
+    assert list(core.on_right_lane(pts, road.middle, road.right, 1.0)) == [True, False, False, False]
+    assert not core.on_right_lane(pts, road.middle, road.right).any()
+    curved = curved_road()
+    short = [core.Line(line.coefficients, 0.0, 1.0, True) for line in (curved.middle, curved.right)]
+    pts = np.array([[1.8, -0.15], [1.8, 0.65], [1.8, -0.25], [1.8, 0.75]])
+    assert list(core.on_right_lane(pts, *short, 1.0)) == [True, True, False, False]
+    # the obstacle's zone rests on the tangent: its rim touches the border's tangent line
+    discs = core.dynamic_discs(core.Road(True, curved.left, *short, WIDTH, WIDTH), pts[:1], core.Params())
+    zone = discs.xy[(discs.max_cost == 0) & np.isclose(discs.radius, 1.2)][0]
+    tangent_distance = (zone[1] - (-0.35 + 0.2 * (zone[0] - 1.0))) / math.hypot(0.2, 1.0)
+    assert tangent_distance == pytest.approx(1.2, abs=1e-9)

@@ -27,6 +27,7 @@ def test_unset_parameters_take_the_documented_defaults() -> None:
     assert (settings.max_road_age, settings.transform_timeout, settings.sample_step) == (0.5, 0.1, 0.05)
     assert (cost.MaxCost, cost.MinCost, cost.LeftInflation, cost.RightRemoval) == (150, 20, 0.5, 0.4)
     assert (cost.ObstacleRemoval, cost.InflPointDistance, cost.ClearPointDistance) == (1.2, 0.0, 0.5)
+    assert (cost.ObstacleApproach, cost.LineExtension) == (1.5, 1.0)
     assert (cost.OffRoadCost, cost.OffRoadWidth, cost.sample_step) == (200, 1.0, 0.05)
 
 

@@ -25,6 +25,8 @@ class Params:
     LeftInflation: float = 0.5  # fraction of the right lane the left inflation reaches into, 0..1
     RightRemoval: float = 0.4  # fraction of the right lane width cleared around the right border, 0..1
     ObstacleRemoval: float = 1.2  # radius of the cost-free zone around obstacles on the road [m], 0..2
+    ObstacleApproach: float = 1.5  # how far that zone reaches back along the road towards the robot [m], 0..5
+    LineExtension: float = 1.0  # how far beyond its detected end a line tells obstacles on the right lane [m], 0..3
     InflPointDistance: float = 0.0  # spacing of inflated left-border points [m], 0 = only the last point
     ClearPointDistance: float = 0.5  # spacing of clearing points [m], 0 = only the last point
     OffRoadCost: float = 200.0  # cost of the band right of the right border, 0..253 (0 = no band)
@@ -55,9 +57,19 @@ class Line:
         k = self.slope(x)
         return np.column_stack([-k, np.ones_like(k)]) / np.hypot(k, 1.0)[:, None]
 
-    def covers(self, x: np.ndarray) -> np.ndarray:
+    def covers(self, x: np.ndarray, extension: float = 0.0) -> np.ndarray:
         x = np.asarray(x, dtype=float)
-        return (x >= self.x_min) & (x <= self.x_max)
+        return (x >= self.x_min) & (x <= self.x_max + extension)
+
+    def y_ahead(self, x: np.ndarray) -> np.ndarray:
+        """y on the line, and beyond x_max on its tangent there (a polynomial bends off past its data)."""
+        x = np.asarray(x, dtype=float)
+        end = np.minimum(x, self.x_max)
+        return self.y(end) + self.slope(end) * (x - end)
+
+    def left_normal_ahead(self, x: np.ndarray) -> np.ndarray:
+        """left_normal, beyond x_max the one at x_max (of the tangent `y_ahead` follows)."""
+        return self.left_normal(np.minimum(np.asarray(x, dtype=float), self.x_max))
 
 
 @dataclass
@@ -162,15 +174,16 @@ def thin_from_end(points: np.ndarray, min_distance: float) -> np.ndarray:
     return points[sorted(kept)]
 
 
-def on_right_lane(points: np.ndarray, middle: Line, right: Line) -> np.ndarray:
+def on_right_lane(points: np.ndarray, middle: Line, right: Line, extension: float = 0.0) -> np.ndarray:
     """Mask of points strictly between the detected right border and middle line, inside both
-    lines' domains. False everywhere if either line is missing."""
+    lines' domains extended by `extension` along their end tangents (`Line.y_ahead`). False
+    everywhere if either line is missing."""
     points = np.asarray(points, dtype=float).reshape(-1, 2)
     if not (middle.valid and right.valid) or len(points) == 0:
         return np.zeros(len(points), dtype=bool)
     x, y = points[:, 0], points[:, 1]
-    inside_domain = middle.covers(x) & right.covers(x)
-    return inside_domain & (y > right.y(x)) & (y < middle.y(x))
+    inside_domain = middle.covers(x, extension) & right.covers(x, extension)
+    return inside_domain & (y > right.y_ahead(x)) & (y < middle.y_ahead(x))
 
 
 def marking_points(road: Road, step: float) -> np.ndarray:
@@ -219,8 +232,12 @@ def dynamic_discs(road: Road, obstacles: np.ndarray, params: Params) -> Discs:
       no detected marking blocks the way yet, costs more than passing on the left lane);
     - right border, thinned by ClearPointDistance: radius laneWidthRight * RightRemoval, cleared;
     - lidar points on the right lane (between the detected right border and middle line), thinned by
-      ClearPointDistance: radius ObstacleRemoval, cleared, the disc moved left so that it ends at the
-      right border (it opens the left lane for passing, never the off-road side).
+      ClearPointDistance (up to LineExtension beyond the lines' detected ends, along their end
+      tangents: in a curve the camera sees the lines only 1-2 m ahead, the lidar the obstacle earlier),
+      radius ObstacleRemoval, cleared, the disc moved left so that it ends at the
+      right border (it opens the left lane for passing, never the off-road side); each zone repeated
+      every ClearPointDistance back along the right border up to ObstacleApproach before it, at the
+      same distance from the border, so that the lane change can begin that far before the obstacle.
     Clearing discs come last so that nothing painted after them overrides them."""
     discs = Discs.empty()
     if not road.found or not widths_usable(road):
@@ -235,20 +252,51 @@ def dynamic_discs(road: Road, obstacles: np.ndarray, params: Params) -> Discs:
         discs = discs.extend(centres, band_radius, params.OffRoadCost, params.OffRoadCost)
     discs = discs.extend(right, road.lane_width_right * params.RightRemoval, 0.0, 0.0)
     obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 2)
-    on_road = obstacles[on_right_lane(obstacles, road.middle, road.right)]
+    on_road = obstacles[on_right_lane(obstacles, road.middle, road.right, params.LineExtension)]
     if len(on_road) > 0 and params.ObstacleRemoval > 0:
-        zones = thin_from_end(on_road, params.ClearPointDistance)
-        discs = discs.extend(zones_inside_road(zones, road.right, params.ObstacleRemoval), params.ObstacleRemoval,
-                             0.0, 0.0)
+        zones = zones_inside_road(thin_from_end(on_road, params.ClearPointDistance), road.right, params.ObstacleRemoval)
+        zones = np.vstack([zones, approach_zones(zones, road.right, params)])
+        discs = discs.extend(zones, params.ObstacleRemoval, 0.0, 0.0)
     return discs
+
+
+APPROACH_STEP = 0.01  # m between the border samples the zones' foot points and arcs are measured on
+
+
+def approach_zones(zones: np.ndarray, right: Line, params: Params) -> np.ndarray:
+    """Copies of the obstacle zones every ClearPointDistance (ObstacleApproach when that is 0) back
+    along the right border, up to ObstacleApproach of arc length before each, at each zone's distance
+    from the border; none before the border's detected domain.
+
+    The zone around an obstacle alone opened the left lane about 1 m before it: the plan changed lanes
+    there, and at 1.2 m/s the robot could not turn in time in a curve and stood in front of the obstacle
+    (issue 14); a lane change at that speed takes about 2.5 m."""
+    if params.ObstacleApproach <= 0 or len(zones) == 0:
+        return np.zeros((0, 2))
+    border = sample_line(right, APPROACH_STEP)
+    if len(border) < 2:
+        return np.zeros((0, 2))
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(border, axis=0).T))])
+    nearest = np.argmin(np.linalg.norm(zones[:, None, :] - border[None, :, :], axis=2), axis=1)
+    step = params.ClearPointDistance if params.ClearPointDistance > 0 else params.ObstacleApproach
+    back = np.arange(1, int(math.floor(params.ObstacleApproach / step + 1e-9)) + 1) * step
+    copies = []
+    for zone, k in zip(zones, nearest, strict=True):
+        lateral = float(np.dot(zone - border[k], right.left_normal(border[k:k + 1, 0])[0]))
+        s = arc[k] - back
+        s = s[s >= 0.0]
+        x = np.interp(s, arc, border[:, 0])
+        copies.append(np.column_stack([x, right.y(x)]) + right.left_normal(x) * lateral)
+    return np.vstack(copies) if copies else np.zeros((0, 2))
 
 
 def zones_inside_road(points: np.ndarray, right: Line, radius: float) -> np.ndarray:
     """Clearing-zone centres: each point moved left along the right border's normal until a disc of
-    `radius` around it stays left of the border's tangent there."""
+    `radius` around it stays left of the border's tangent there (beyond the border's detected end,
+    the tangent at the end)."""
     x = points[:, 0]
-    normal = right.left_normal(x)
-    border = np.column_stack([x, right.y(x)])
+    normal = right.left_normal_ahead(x)
+    border = np.column_stack([x, right.y_ahead(x)])
     lateral = np.einsum("ij,ij->i", points - border, normal)
     return points + normal * np.maximum(radius - lateral, 0.0)[:, None]
 
