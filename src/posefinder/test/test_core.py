@@ -7,8 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 import pytest
-from posefinder.core import LineInput, Params, PoseFinder, RoadInput, predict
-from posefinder.geometry import Pose2D
+from posefinder.core import LineInput, Params, PoseFinder, Prediction, RoadInput, Travel, goal_from_prediction, predict
+from posefinder.geometry import Line, LinePath, Pose2D
 from posefinder.map_goal import Grid
 
 W = 0.9  # lane width
@@ -429,6 +429,24 @@ def test_margin_is_measured_from_the_goal_along_the_lane() -> None:
         assert left == (abs(PLAIN_GOAL_S - face_s) < 1.2), face_s
 
 
+def test_paths_that_disagree_about_the_obstacle_all_go_left() -> None:
+    """Two estimates of the right-lane centre y = -W/2 (straight road, middle line y = 0) whose
+    detections reach 2.55 m and 1.5 m: goals at 3.05 m and 2.0 m. A face at 3.25 m is within the
+    1.2 m margin of the first goal only; both goals go to the left-lane centre y = +W/2 (averaging a
+    moved and an unmoved goal put the goal on the middle line). A face at 4.5 m is beyond the
+    margin of both: the goal stays on the right-lane centre."""
+    robot = Pose2D(0.0, -W / 2, 0.0)
+    path = LinePath(Line(0.0, -W / 2, 1.0, 0.0))
+    pred = Prediction((path, path), "line", ("right", "middle"), 0.0, robot,
+                      reach=((2.55, -W / 2), (1.5, -W / 2)))
+    for face_x, lane_y in ((3.25, W / 2), (4.5, -W / 2)):
+        face = np.column_stack([np.full(7, face_x), np.linspace(-0.6, -0.3, 7)])
+        goal = goal_from_prediction(pred, robot, Params(lane_width=W), face)
+        assert goal.y == pytest.approx(lane_y, abs=1e-9), face_x
+        assert goal.x == pytest.approx((3.05 + 2.0) / 2, abs=1e-9), face_x
+        assert goal.yaw == pytest.approx(0.0, abs=1e-9)
+
+
 @pytest.mark.parametrize("lateral,why", [((0.3, 0.6), "left lane"), ((-1.4, -1.0), "beside the road")])
 def test_obstacles_outside_the_right_lane_leave_the_goal(lateral: tuple[float, float], why: str) -> None:
     road = AnalyticRoad(0.0)
@@ -456,3 +474,66 @@ def test_stale_or_disabled_obstacles_leave_the_goal() -> None:
     finder = PoseFinder(Params())
     finder.update_obstacles(face, 0.0)
     assert finder.obstacles.shape == (7, 2)
+
+
+# --- a robot turned round: goals along the course, not back the way it came ---------------------
+
+def turned_view(road: AnalyticRoad, s: float) -> tuple[Pose2D, RoadInput]:
+    """The robot on the right-lane centre at middle arc s, turned round, and what its camera
+    reports: points 0.3-2.6 m ahead of it (back along the course), labelled as it sees them: its
+    right border is the course's left one."""
+    lane = road.lane_pose(s)
+    robot = Pose2D(lane.x, lane.y, lane.yaw + math.pi)
+    seen = {"lineRight": W, "lineMiddle": 0.0, "lineLeft": -W, "laneRight": W / 2}
+    arcs = s - np.arange(0.3, 2.6, 0.05)
+    lines = {name: LineInput(True, robot.to_local(road.point(arcs, off))) for name, off in seen.items()}
+    return robot, RoadInput(True, lines, W, W)
+
+
+@pytest.mark.parametrize("name", ["straight", "wide_left", "wide_right"])
+def test_a_robot_turned_round_gets_goals_along_the_course(name: str) -> None:
+    """After driving 1.5 m of the right lane, the robot turns round on the spot: its view's right
+    lane is the course's left lane, the other way. The goal lies on the course's right-lane centre,
+    ahead along the course (min_goal_dist 1 m: the road seen lies behind), heading along it. A
+    PoseFinder that never saw the robot drive keeps the old answer: the course's left lane, backwards."""
+    road = AnalyticRoad(ROADS[name])
+    finder = PoseFinder(Params())
+    for k in range(16):
+        s = 0.1 * k
+        finder.update_road(road.road(road.lane_pose(s), s_robot=s), road.lane_pose(s), 0.1 * k)
+        assert finder.step(road.lane_pose(s), 0.1 * k).goal is not None
+    assert finder.turned_paths == 0
+    robot, view = turned_view(road, 1.5)
+    finder.update_road(view, robot, 1.7)
+    goal = finder.step(robot, 1.75).goal
+    assert finder.turned_paths > 0
+    assert road.lane_distance(goal.x, goal.y) < 0.02
+    s_goal, off_goal = middle_station(road, goal.x, goal.y)
+    # 1 m of right-lane arc is 1 m * r_middle / r_lane of middle-line arc
+    middle_per_lane = 1.0 if road.k == 0 else abs(1 / road.k) / (abs(1 / road.k) + math.copysign(W / 2, road.k))
+    assert s_goal - 1.5 == pytest.approx(middle_per_lane, abs=0.03)
+    assert math.remainder(goal.yaw - road.heading(s_goal), 2 * math.pi) == pytest.approx(0.0, abs=0.02)
+    fresh = PoseFinder(Params())
+    fresh.update_road(view, robot, 1.7)
+    old = fresh.step(robot, 1.75).goal
+    s_old, off_old = middle_station(road, old.x, old.y)
+    assert off_old == pytest.approx(W / 2, abs=0.02) and s_old < 1.5
+    assert fresh.turned_paths == 0
+
+
+def test_travel_direction_follows_forward_driving_only() -> None:
+    """Updated once the robot drove TRAVEL_STEP (0.3 m) forward; backing up moves the anchor but
+    keeps the direction; a clock jumping back forgets it."""
+    travel = Travel()
+    travel.update(Pose2D(0.0, 0.0, 0.0), 0.0)
+    assert travel.yaw is None
+    travel.update(Pose2D(0.2, 0.2, math.pi / 4), 0.5)
+    assert travel.yaw is None  # 0.28 m
+    travel.update(Pose2D(0.3, 0.3, math.pi / 4), 1.0)
+    assert travel.yaw == pytest.approx(math.pi / 4)
+    travel.update(Pose2D(0.3, -0.1, math.pi / 2), 2.0)  # 0.4 m backwards
+    assert travel.yaw == pytest.approx(math.pi / 4)
+    travel.update(Pose2D(0.3, -0.5, -math.pi / 2), 3.0)  # 0.4 m forwards, heading -y
+    assert travel.yaw == pytest.approx(-math.pi / 2)
+    travel.update(Pose2D(5.0, 5.0, 0.0), 1.0)
+    assert travel.yaw is None

@@ -232,9 +232,9 @@ def obstacle_at_goal(path: Path, robot: Pose2D, dist: float, obstacles: np.ndarr
     return bool(in_lane.any()) and abs(dist - float(along[in_lane].min())) < p.obstacle_goal_margin
 
 
-def lane_goal(path: Path, robot: Pose2D, dist: float, obstacles: np.ndarray, p: Params) -> Pose2D:
+def lane_goal(path: Path, robot: Pose2D, dist: float, p: Params, left: bool) -> Pose2D:
     """The goal `dist` ahead on the right-lane centre, or `lane_width` left of it (the left-lane
-    centre) when an obstacle stands at it (`obstacle_at_goal`).
+    centre) when `left` (an obstacle stands at it, `obstacle_at_goal`).
 
     A goal at or beside an obstacle makes the plan squeeze past it and end there, and the lane
     change starts only once the goal has moved beyond it, too late at speed. The left-lane goal
@@ -242,22 +242,77 @@ def lane_goal(path: Path, robot: Pose2D, dist: float, obstacles: np.ndarray, p: 
     the road the camera saw; once the goal is the margin past the obstacle, it returns to the
     right lane and the robot merges back."""
     goal = path.goal(robot.x, robot.y, dist, p.GoalAngle * math.pi)
-    if not obstacle_at_goal(path, robot, dist, obstacles, p):
+    if not left:
         return goal
     return Pose2D(goal.x - p.lane_width * math.sin(goal.yaw), goal.y + p.lane_width * math.cos(goal.yaw), goal.yaw)
 
 
 def goal_from_prediction(pred: Prediction, robot: Pose2D, p: Params,
                          obstacles: np.ndarray | None = None) -> Goal | None:
-    """The mean of the goals along each path of the prediction; `obstacles` (N×2, odom) move them
-    to the left lane beside an obstacle in the right lane (`lane_goal`)."""
+    """The mean of the goals along each path of the prediction; `obstacles` (N×2, odom) move all of
+    them to the left lane when any path has an obstacle in the right lane at its goal (`lane_goal`):
+    one path's goal moved and another's not averaged to a goal on the middle line."""
     reach = pred.reach or (None,) * len(pred.paths)
     seen = np.zeros((0, 2)) if obstacles is None else obstacles
-    goals = [lane_goal(pa, robot, goal_distance(pa, r, robot, p), seen, p)
-             for pa, r in zip(pred.paths, reach, strict=True)]
+    dists = [goal_distance(pa, r, robot, p) for pa, r in zip(pred.paths, reach, strict=True)]
+    left = any(obstacle_at_goal(pa, robot, d, seen, p) for pa, d in zip(pred.paths, dists, strict=True))
+    goals = [lane_goal(pa, robot, d, p, left) for pa, d in zip(pred.paths, dists, strict=True)]
     g = mean_goal(goals)
     goal = Goal(g.x, g.y, g.yaw, pred.method)
     return goal if goal.finite() else None
+
+
+TRAVEL_STEP = 0.3  # m of forward driving between two updates of the travel direction
+
+
+@dataclass
+class Travel:
+    """The direction (odom yaw) the robot last drove forward in, from its poses TRAVEL_STEP apart;
+    None until it has driven that far (or after the clock jumped back)."""
+
+    yaw: float | None = None
+    anchor: Pose2D | None = None
+    stamp: float = -math.inf
+
+    def update(self, robot: Pose2D, now: float) -> None:
+        if self.anchor is None or now < self.stamp:
+            self.yaw, self.anchor, self.stamp = None, robot, now
+            return
+        dx, dy = robot.x - self.anchor.x, robot.y - self.anchor.y
+        if math.hypot(dx, dy) < TRAVEL_STEP:
+            return
+        if dx * math.cos(robot.yaw) + dy * math.sin(robot.yaw) > 0.0:  # backing up keeps the direction
+            self.yaw = math.atan2(dy, dx)
+        self.anchor, self.stamp = robot, now
+
+
+def along_travel(pred: Prediction, robot: Pose2D, travel_yaw: float | None, p: Params) -> tuple[Prediction, int]:
+    """The prediction with every path that points back against the travel direction (more than 90°
+    at the robot) replaced by the course's right lane: the camera of a robot turned round sees the
+    road the other way, its right lane is the course's left one; the course's right lane is one
+    lane width to the right of it, travelled the other way. Returns the prediction and how many
+    paths were turned.
+
+    A robot that turned round while manoeuvring in front of an obstacle drove the course backwards
+    on the other lane (issue 14)."""
+    if travel_yaw is None:
+        return pred, 0
+    reach = pred.reach or (None,) * len(pred.paths)
+    kept: list[tuple[Path, tuple[float, float] | None]] = []
+    turned = 0
+    for pa, r in zip(pred.paths, reach, strict=True):
+        if abs(wrap_angle(pa.goal(robot.x, robot.y, 0.0, math.inf).yaw - travel_yaw)) <= math.pi / 2:
+            kept.append((pa, r))
+            continue
+        turned += 1
+        course_lane = pa.reversed().offset_right(p.lane_width)
+        if course_lane is not None:  # the farthest point seen now lies behind: goals min_goal_dist ahead
+            kept.append((course_lane, r))
+    if not turned:
+        return pred, 0
+    paths = tuple(pa for pa, _ in kept)
+    return Prediction(paths, pred.method, pred.sources if len(paths) == len(pred.paths) else (), pred.stamp,
+                      pred.fit_pose, tuple(r for _, r in kept) if pred.reach else ()), turned
 
 
 class PoseFinder:
@@ -274,6 +329,8 @@ class PoseFinder:
         self.engaged = False  # goals were issued since the start or the last cancel
         self.obstacles = np.zeros((0, 2))  # the lidar's points in odom
         self.obstacles_stamp = -math.inf
+        self.travel = Travel()
+        self.turned_paths = 0  # paths of the last fitted goal turned to the travel direction (along_travel)
 
     def update_road(self, road: RoadInput, fit_pose: Pose2D, stamp: float) -> Prediction | None:
         pred = predict(road, fit_pose, stamp, self.params)
@@ -308,6 +365,8 @@ class PoseFinder:
         self._forget_future(now)
         if robot is not None and not all(math.isfinite(v) for v in (robot.x, robot.y, robot.yaw)):
             robot = None
+        if robot is not None:
+            self.travel.update(robot, now)
         goal = self.goal(robot, now, odom_to_map) if robot is not None else None
         if goal is not None:
             resumed = not self.engaged
@@ -350,8 +409,11 @@ class PoseFinder:
         odom frame in the map frame (None: no map goal)."""
         p = self.params
         fitted = None
+        self.turned_paths = 0
         if self.prediction_valid(now):
-            fitted = goal_from_prediction(self.prediction, robot, p, self.fresh_obstacles(now))
+            pred, self.turned_paths = along_travel(self.prediction, robot, self.travel.yaw, p)
+            if pred.paths:
+                fitted = goal_from_prediction(pred, robot, p, self.fresh_obstacles(now))
         mapped = self._map_goal(robot, now, odom_to_map)
         return mapped or fitted
 

@@ -185,6 +185,11 @@ class PoseFinderNode:
         with self.lock:
             decision = self.finder.step(robot, now.to_sec(), odom_to_map)
             prediction = self.finder.prediction if self.finder.prediction_valid(now.to_sec()) else None
+            turned = self.finder.turned_paths
+        if turned:
+            rospy.logwarn_throttle(WARN_PERIOD, f"posefinder: the road fit points back against the direction the "
+                                                f"robot drove in ({turned} path(s)): the robot is turned round; the "
+                                                f"goal is on the course's right lane, in the direction it drove")
         if decision.cancel:
             rospy.logwarn(f"posefinder: {decision.reason}; cancelling the goal")
             self.client.cancel_all_goals()
