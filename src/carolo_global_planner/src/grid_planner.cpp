@@ -280,11 +280,15 @@ PlanResult GridPlanner::plan(const CostGridView& grid, const Pose2D& start, cons
   result.cells = extract(start_cell, target);
   for (size_t i = 1; i < result.cells.size(); ++i)
     result.cost += edgeWeight(grid, result.cells[i - 1], result.cells[i]);
-  result.poses.reserve(result.cells.size());
-  for (const int c : result.cells) {
-    Pose2D p;
-    grid.mapToWorld(c % grid.width, c / grid.width, p.x, p.y);
-    result.poses.push_back(p);
+  if (params_.use_grid_path) {
+    result.poses.reserve(result.cells.size());
+    for (const int c : result.cells) {
+      Pose2D p;
+      grid.mapToWorld(c % grid.width, c / grid.width, p.x, p.y);
+      result.poses.push_back(p);
+    }
+  } else {
+    result.poses = shortcut(grid, result.cells);
   }
   result.poses.front().x = start.x;
   result.poses.front().y = start.y;
@@ -295,6 +299,83 @@ PlanResult GridPlanner::plan(const CostGridView& grid, const Pose2D& start, cons
   if (!params_.use_grid_path) smooth(grid, result.poses);
   orient(result.poses, start, goal);
   return result;
+}
+
+double GridPlanner::segmentCost(const CostGridView& grid, int a, int b) const {
+  // Every cell the segment passes through, each for the length of segment inside it (a grid traversal
+  // after Amanatides and Woo); at a corner both cells beside it count, so no pose on the segment can lie
+  // in a blocked cell. Cell coordinates: cell i spans [i, i + 1), its centre at i + 0.5.
+  int x = a % grid.width, y = a / grid.width;
+  const int bx = b % grid.width, by = b / grid.width;
+  const double dx = bx - x, dy = by - y;
+  const double length = std::hypot(dx, dy);
+  const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double t_dx = dx != 0 ? 1.0 / std::abs(dx) : inf, t_dy = dy != 0 ? 1.0 / std::abs(dy) : inf;
+  double t_x = 0.5 * t_dx, t_y = 0.5 * t_dy, t = 0.0, cost = 0.0;
+  auto step = [&](int cx, int cy) {
+    const int cell = grid.index(cx, cy);
+    return cell == start_cell_ ? params_.neutral_cost : step_cost_[grid.costs[cell]];
+  };
+  while (true) {
+    const double here = step(x, y);
+    if (here < 0.0) return -1.0;
+    const double next = std::min({t_x, t_y, 1.0});
+    cost += here * (next - t) * length;
+    if (next >= 1.0) return cost;
+    t = next;
+    if (std::abs(t_x - t_y) < 1e-12) {
+      if (step(x + sx, y) < 0.0 || step(x, y + sy) < 0.0) return -1.0;
+      x += sx;
+      y += sy;
+      t_x += t_dx;
+      t_y += t_dy;
+    } else if (t_x < t_y) {
+      x += sx;
+      t_x += t_dx;
+    } else {
+      y += sy;
+      t_y += t_dy;
+    }
+  }
+}
+
+std::vector<Pose2D> GridPlanner::shortcut(const CostGridView& grid, const std::vector<int>& cells) const {
+  // The grid path turns only in steps of 45 degrees: a lane change became a 45-degree diagonal between
+  // two straights, which the local planner, following the plan, drove at speed as a swerve (issue 14).
+  // A straight stretch that costs no more keeps the plan's preference of cheap cells.
+  const size_t n = cells.size();
+  std::vector<double> along(n, 0.0);
+  for (size_t i = 1; i < n; ++i) along[i] = along[i - 1] + std::max(edgeWeight(grid, cells[i - 1], cells[i]), 0.0);
+  auto centre = [&](int cell) {
+    Pose2D p;
+    grid.mapToWorld(cell % grid.width, cell / grid.width, p.x, p.y);
+    return p;
+  };
+  std::vector<Pose2D> poses{centre(cells.front())};
+  size_t i = 0;
+  while (i + 1 < n) {
+    // The farthest end whose segment qualifies; the scan stops kMaxRejected cells past the last one (a
+    // bound on the work: the whole remaining path per anchor would be quadratic in its length).
+    constexpr size_t kMaxRejected = 40;
+    size_t reach = i + 1;
+    for (size_t j = i + 2; j < n && j <= reach + kMaxRejected; ++j) {
+      const double line = segmentCost(grid, cells[i], cells[j]);
+      if (line >= 0.0 && line <= along[j] - along[i] + 1e-9) reach = j;
+    }
+    const Pose2D from = centre(cells[i]), to = centre(cells[reach]);
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(std::hypot(to.x - from.x, to.y - from.y) / grid.resolution)));
+    for (int k = 1; k <= steps; ++k) {
+      const double t = static_cast<double>(k) / steps;
+      Pose2D p;
+      p.x = from.x + t * (to.x - from.x);
+      p.y = from.y + t * (to.y - from.y);
+      poses.push_back(p);
+    }
+    i = reach;
+  }
+  return poses;
 }
 
 void GridPlanner::smooth(const CostGridView& grid, std::vector<Pose2D>& poses) const {

@@ -277,6 +277,114 @@ TEST(GridPlanner, OrientationFollowsThePathAndEndsWithTheGoalYaw) {
 }
 
 namespace {
+// Largest heading change of the path's direction from its start, over steps of `span` poses (degrees).
+double steepestHeading(const std::vector<Pose2D>& poses, size_t span) {
+  double worst = 0.0;
+  for (size_t i = 0; i + span < poses.size(); ++i)
+    worst = std::max(worst, std::abs(std::atan2(poses[i + span].y - poses[i].y, poses[i + span].x - poses[i].x)));
+  return worst * 180.0 / M_PI;
+}
+
+// Reference cost of the polyline through the poses, sampled every tenth of a cell; -1 when it touches a
+// blocked cell.
+double polylineCost(const Grid& g, const std::vector<Pose2D>& poses, const PlannerParams& p, int start_cell) {
+  double cost = 0.0;
+  for (size_t i = 1; i < poses.size(); ++i) {
+    const double len = std::hypot(poses[i].x - poses[i - 1].x, poses[i].y - poses[i - 1].y);
+    const int n = std::max(1, static_cast<int>(std::ceil(10.0 * len / g.res)));
+    for (int k = 0; k < n; ++k) {
+      const double t = (k + 0.5) / n;
+      const int x = static_cast<int>(std::floor((poses[i - 1].x + t * (poses[i].x - poses[i - 1].x) - g.ox) / g.res));
+      const int y = static_cast<int>(std::floor((poses[i - 1].y + t * (poses[i].y - poses[i - 1].y) - g.oy) / g.res));
+      const double step = refStep(g.c[y * g.w + x], p, y * g.w + x == start_cell);
+      if (step < 0) return -1.0;
+      cost += step * len / n / g.res;
+    }
+  }
+  return cost;
+}
+}  // namespace
+
+TEST(GridPlanner, SmoothedPathIsTheStraightSegmentInOpenSpace) {
+  Grid g(120, 60);
+  PlannerParams p;
+  p.use_grid_path = false;
+  const Pose2D start = g.centre(5, 5), goal = g.centre(110, 40);
+  const auto r = GridPlanner(p).plan(g.view(), start, goal);
+  ASSERT_TRUE(r.ok());
+  const double len = std::hypot(goal.x - start.x, goal.y - start.y);
+  for (const auto& q : r.poses) {
+    const double off = ((q.x - start.x) * (goal.y - start.y) - (q.y - start.y) * (goal.x - start.x)) / len;
+    EXPECT_LT(std::abs(off), 0.5 * g.res);
+  }
+  for (size_t i = 1; i < r.poses.size(); ++i)
+    EXPECT_LE(std::hypot(r.poses[i].x - r.poses[i - 1].x, r.poses[i].y - r.poses[i - 1].y), 1.01 * g.res);
+  // the grid path of the same plan runs diagonally, then straight: far off the segment
+  p.use_grid_path = true;
+  const auto grid = GridPlanner(p).plan(g.view(), start, goal);
+  double worst = 0.0;
+  for (const auto& q : grid.poses)
+    worst =
+        std::max(worst, std::abs(((q.x - start.x) * (goal.y - start.y) - (q.y - start.y) * (goal.x - start.x)) / len));
+  EXPECT_GT(worst, 5 * g.res);
+}
+
+TEST(GridPlanner, SmoothedLaneChangeIsGentlerAndCostsNoMore) {
+  // Right lane (y < 20) free, left lane cost 150 except a free zone from x = 40 (the cleared zone before
+  // an obstacle): the grid path leaves the right lane at the zone at 45 degrees; the smoothed one leaves
+  // it there too but runs straight to the goal, and costs no more (reference cost of its polyline).
+  Grid g(100, 40);
+  for (int y = 20; y < 40; ++y)
+    for (int x = 0; x < 40; ++x) g.at(x, y) = 150;
+  PlannerParams p;
+  p.use_grid_path = true;
+  const Pose2D start = g.centre(2, 10), goal = g.centre(95, 30);
+  const auto grid = GridPlanner(p).plan(g.view(), start, goal);
+  p.use_grid_path = false;
+  const auto smooth = GridPlanner(p).plan(g.view(), start, goal);
+  ASSERT_TRUE(grid.ok() && smooth.ok());
+  EXPECT_NEAR(steepestHeading(grid.poses, 4), 45.0, 1.0);
+  EXPECT_LT(steepestHeading(smooth.poses, 4), 25.0);  // atan(20 / 55) = 20 degrees from the zone's start
+  const int start_cell = 10 * g.w + 2;
+  const double smooth_cost = polylineCost(g, smooth.poses, p, start_cell);
+  EXPECT_GT(smooth_cost, 0.0);
+  EXPECT_LE(smooth_cost, 1.01 * polylineCost(g, grid.poses, p, start_cell));
+  int in_right_before_zone = 0, before_zone = 0;
+  for (const auto& q : smooth.poses) {
+    if (q.x >= g.centre(38, 0).x) continue;
+    ++before_zone;
+    in_right_before_zone += q.y < g.centre(0, 20).y;
+  }
+  EXPECT_EQ(in_right_before_zone, before_zone);
+}
+
+TEST(GridPlanner, SmoothedPathsAvoidBlockedCellsOnRandomGrids) {
+  std::mt19937 rng(99);
+  PlannerParams p;
+  p.use_grid_path = false;
+  int planned = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    Grid g = randomGrid(rng, 40, 30);
+    std::uniform_int_distribution<int> ux(0, g.w - 1), uy(0, g.h - 1);
+    const int sx = ux(rng), sy = uy(rng), gx = ux(rng), gy = uy(rng);
+    g.at(gx, gy) = 10;
+    const auto r = GridPlanner(p).plan(g.view(), g.centre(sx, sy), g.centre(gx, gy));
+    if (r.status != PlanStatus::kOk) continue;
+    ++planned;
+    for (const auto& q : r.poses) {
+      // a pose exactly on a cell border (a smoothed corner) belongs to either cell: only the inside counts
+      const double fx = (q.x - g.ox) / g.res, fy = (q.y - g.oy) / g.res;
+      const auto on_border = [](double f) { return std::abs(f - std::round(f)) < 1e-6; };
+      if (on_border(fx) || on_border(fy)) continue;
+      const int x = static_cast<int>(std::floor(fx)), y = static_cast<int>(std::floor(fy));
+      EXPECT_GE(refStep(g.c[y * g.w + x], p, y * g.w + x == sy * g.w + sx), 0.0)
+          << "trial " << trial << " pose " << (&q - &r.poses[0]) << " in cell " << x << "," << y;
+    }
+  }
+  EXPECT_GT(planned, 15);
+}
+
+namespace {
 // A parameter source for readPlannerParams with numbers set by name (ints and bools cast from them).
 struct MapParams {
   std::map<std::string, double> values;

@@ -32,7 +32,7 @@ enum class OrientationMode {
 struct PlannerParams {
   bool use_dijkstra = false;
   bool use_quadratic = true;
-  bool use_grid_path = true;  // false: the grid path is smoothed where smoothing stays in free cells
+  bool use_grid_path = true;  // false: straight stretches where they cost no more, then smoothed in free cells
   double neutral_cost = 50.0;
   double cost_factor = 1.0;
   int lethal_cost = 253;
@@ -86,6 +86,12 @@ class GridPlanner {
   bool search(const carolo_nav_core::CostGridView& grid, int start_cell, int goal_cell, int& expanded);
   bool traversable(const carolo_nav_core::CostGridView& grid, int cell, int start_cell) const;
   std::vector<int> extract(int start_cell, int goal_cell) const;
+  // The cells' path with every stretch replaced by the straight segment between its ends wherever that
+  // segment costs no more (sampled every half cell, the same step costs) and crosses no blocked cell;
+  // poses about one cell apart.
+  std::vector<Pose2D> shortcut(const carolo_nav_core::CostGridView& grid, const std::vector<int>& cells) const;
+  // Cost of the straight segment between the centres of cells a and b; negative when it crosses a blocked cell.
+  double segmentCost(const carolo_nav_core::CostGridView& grid, int a, int b) const;
   void smooth(const carolo_nav_core::CostGridView& grid, std::vector<Pose2D>& poses) const;
   void orient(std::vector<Pose2D>& poses, const Pose2D& start, const Pose2D& goal) const;
 
