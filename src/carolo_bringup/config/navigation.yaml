@@ -40,10 +40,12 @@ TebLocalPlannerROS:
   dt_ref: 0.3
   dt_hysteresis: 0.1
   # robot_drive names the robot config's drive section (carolo_description loads the config at /robot):
-  # its limits fill the ones unset here and bound the ones set: max_vel_x is unset, the robot's top speed
-  # (the ArloBot's 1.2 m/s); set it (or sim_nav.launch max_vel_x:=...) to drive slower. The speed profile
-  # slows for bends and to stop by the goal (the end of the road seen).
+  # its limits fill the ones unset here and bound the ones set. max_vel_x 0.9, below the ArloBot's 1.2:
+  # at 1.2 CI failed two closed-loop laps (tight: the robot turned round after a swerve in a curve;
+  # camera_dark: rms offset 0.05), see README issue 14; remove it to drive at the robot's top speed. The
+  # speed profile slows for bends and to stop by the goal (the end of the road seen).
   robot_drive: /robot/drive
+  max_vel_x: 0.9
   max_lateral_acc: 1.0
   curvature_window: 1.2
   speed_profile_horizon: 6.0

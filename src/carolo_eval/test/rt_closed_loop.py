@@ -25,9 +25,9 @@ from carolo_course.faults import FaultSchedule
 from carolo_course.track import load_scenario
 
 ROBOT_WIDTH = 0.449
-# the robot's top speed 1.2 m/s is deployed: the shipped laps' mean speeds were 0.97-1.17 m/s (issue 14's
-# goals 0.8 with obstacles, 1.0 without): a bound with a margin for a loaded CI machine
-MIN_MEAN_SPEED = 0.75
+# the deployed max_vel_x is 0.9 m/s (issue 14: 1.2 failed two laps on CI); a lap's mean speed with obstacles
+# was 0.79-0.87 m/s at 0.9: a bound with a margin for a loaded CI machine
+MIN_MEAN_SPEED = 0.6
 MAX_RMS_OFFSET = 0.05
 # the navigator's reaction: the scan source's expected_update_rate plus a controller cycle
 STALE_SCAN_REACTION = 0.5 + 0.2

@@ -522,8 +522,9 @@ def test_a_robot_turned_round_gets_goals_along_the_course(name: str) -> None:
 
 
 def test_travel_direction_follows_forward_driving_only() -> None:
-    """Updated once the robot drove TRAVEL_STEP (0.3 m) forward; backing up moves the anchor but
-    keeps the direction; a clock jumping back forgets it."""
+    """Updated once the robot drove TRAVEL_STEP (0.3 m) forward, by at most MAX_TRAVEL_TURN (60°);
+    backing up or a sharper turn moves the anchor but keeps the direction; a clock jumping back
+    forgets it."""
     travel = Travel()
     travel.update(Pose2D(0.0, 0.0, 0.0), 0.0)
     assert travel.yaw is None
@@ -533,7 +534,29 @@ def test_travel_direction_follows_forward_driving_only() -> None:
     assert travel.yaw == pytest.approx(math.pi / 4)
     travel.update(Pose2D(0.3, -0.1, math.pi / 2), 2.0)  # 0.4 m backwards
     assert travel.yaw == pytest.approx(math.pi / 4)
-    travel.update(Pose2D(0.3, -0.5, -math.pi / 2), 3.0)  # 0.4 m forwards, heading -y
-    assert travel.yaw == pytest.approx(-math.pi / 2)
+    travel.update(Pose2D(0.6, 0.0, 0.0), 3.0)  # 0.32 m forwards, 27° from the last: taken
+    assert travel.yaw == pytest.approx(math.atan2(0.1, 0.3))
+    travel.update(Pose2D(0.6, -0.4, -math.pi / 2), 4.0)  # 0.4 m forwards, 108° from the last: the anchor only
+    assert travel.yaw == pytest.approx(math.atan2(0.1, 0.3))
+    travel.update(Pose2D(0.9, -0.4, 0.0), 5.0)  # from the moved anchor: 0.3 m along +x
+    assert travel.yaw == pytest.approx(0.0)
     travel.update(Pose2D(5.0, 5.0, 0.0), 1.0)
     assert travel.yaw is None
+
+
+def test_a_path_pointing_back_while_the_robot_faces_its_travel_is_dropped() -> None:
+    """Straight road, the robot drove 1 m along +x and faces 40° left of it: of two paths, the one
+    pointing back (a fit gone wrong) is dropped, the goal comes from the other; with only the bad
+    one there is no goal."""
+    robot = Pose2D(1.0, -W / 2, math.radians(40))
+    finder = PoseFinder(Params())
+    for k in range(11):
+        finder.travel.update(Pose2D(0.1 * k, -W / 2, 0.0), 0.1 * k)
+    good = LinePath(Line(0.0, -W / 2, 1.0, 0.0))
+    bad = LinePath(Line(1.0, -W / 2, math.cos(math.radians(100)), math.sin(math.radians(100))))
+    finder.prediction = Prediction((good, bad), "line", ("right", "middle"), 1.0, robot)
+    goal = finder.goal(robot, 1.1)
+    assert finder.turned_paths == 1
+    assert goal.y == pytest.approx(-W / 2) and goal.yaw == pytest.approx(0.0)
+    finder.prediction = Prediction((bad,), "line", ("middle",), 1.0, robot)
+    assert finder.goal(robot, 1.1) is None

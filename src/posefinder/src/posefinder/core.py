@@ -263,12 +263,16 @@ def goal_from_prediction(pred: Prediction, robot: Pose2D, p: Params,
 
 
 TRAVEL_STEP = 0.3  # m of forward driving between two updates of the travel direction
+# The most the travel direction turns in one TRAVEL_STEP: a lane of 1.05 m radius turns 16° in 0.3 m. A
+# turned-round robot creeping forward while it turns back must not take the wrong way as its travel.
+MAX_TRAVEL_TURN = math.radians(60.0)
 
 
 @dataclass
 class Travel:
-    """The direction (odom yaw) the robot last drove forward in, from its poses TRAVEL_STEP apart;
-    None until it has driven that far (or after the clock jumped back)."""
+    """The direction (odom yaw) the robot last drove forward in, from its poses TRAVEL_STEP apart (a
+    step turning more than MAX_TRAVEL_TURN from the last direction moves the anchor only); None until
+    it has driven that far (or after the clock jumped back)."""
 
     yaw: float | None = None
     anchor: Pose2D | None = None
@@ -281,23 +285,28 @@ class Travel:
         dx, dy = robot.x - self.anchor.x, robot.y - self.anchor.y
         if math.hypot(dx, dy) < TRAVEL_STEP:
             return
-        if dx * math.cos(robot.yaw) + dy * math.sin(robot.yaw) > 0.0:  # backing up keeps the direction
-            self.yaw = math.atan2(dy, dx)
+        step = math.atan2(dy, dx)
+        forward = dx * math.cos(robot.yaw) + dy * math.sin(robot.yaw) > 0.0  # backing up keeps the direction
+        if forward and (self.yaw is None or abs(wrap_angle(step - self.yaw)) <= MAX_TRAVEL_TURN):
+            self.yaw = step
         self.anchor, self.stamp = robot, now
 
 
 def along_travel(pred: Prediction, robot: Pose2D, travel_yaw: float | None, p: Params) -> tuple[Prediction, int]:
-    """The prediction with every path that points back against the travel direction (more than 90°
-    at the robot) replaced by the course's right lane: the camera of a robot turned round sees the
-    road the other way, its right lane is the course's left one; the course's right lane is one
-    lane width to the right of it, travelled the other way. Returns the prediction and how many
-    paths were turned.
+    """The prediction without the paths that point back against the travel direction (more than 90°
+    at the robot). When the robot itself is turned round (its heading more than 90° off the travel
+    direction), each such path is replaced by the course's right lane: the camera of a robot turned
+    round sees the road the other way, its right lane is the course's left one, and the course's
+    right lane is one lane width to the right of it, travelled the other way. A robot facing along
+    its travel has such a path from a fit gone wrong (at 45° to the road the detection mislabels the
+    lines): it is dropped. Returns the prediction and how many paths pointed back.
 
     A robot that turned round while manoeuvring in front of an obstacle drove the course backwards
     on the other lane (issue 14)."""
     if travel_yaw is None:
         return pred, 0
     reach = pred.reach or (None,) * len(pred.paths)
+    robot_turned = abs(wrap_angle(robot.yaw - travel_yaw)) > math.pi / 2
     kept: list[tuple[Path, tuple[float, float] | None]] = []
     turned = 0
     for pa, r in zip(pred.paths, reach, strict=True):
@@ -305,6 +314,8 @@ def along_travel(pred: Prediction, robot: Pose2D, travel_yaw: float | None, p: P
             kept.append((pa, r))
             continue
         turned += 1
+        if not robot_turned:
+            continue
         course_lane = pa.reversed().offset_right(p.lane_width)
         if course_lane is not None:  # the farthest point seen now lies behind: goals min_goal_dist ahead
             kept.append((course_lane, r))

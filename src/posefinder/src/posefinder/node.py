@@ -187,9 +187,9 @@ class PoseFinderNode:
             prediction = self.finder.prediction if self.finder.prediction_valid(now.to_sec()) else None
             turned = self.finder.turned_paths
         if turned:
-            rospy.logwarn_throttle(WARN_PERIOD, f"posefinder: the road fit points back against the direction the "
-                                                f"robot drove in ({turned} path(s)): the robot is turned round; the "
-                                                f"goal is on the course's right lane, in the direction it drove")
+            rospy.logwarn_throttle(WARN_PERIOD, f"posefinder: {turned} path(s) of the road fit point back against "
+                                                f"the direction the robot drove in: turned into the course's right "
+                                                f"lane if the robot is turned round, else dropped")
         if decision.cancel:
             rospy.logwarn(f"posefinder: {decision.reason}; cancelling the goal")
             self.client.cancel_all_goals()
