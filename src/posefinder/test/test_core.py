@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pytest
-from posefinder.core import LineInput, Params, PoseFinder, Prediction, RoadInput, Travel, goal_from_prediction, predict
+from posefinder.core import LineInput, Params, PoseFinder, Prediction, RoadInput, goal_from_prediction, predict
 from posefinder.geometry import Line, LinePath, Pose2D
 from posefinder.map_goal import Grid
 
@@ -474,89 +474,3 @@ def test_stale_or_disabled_obstacles_leave_the_goal() -> None:
     finder = PoseFinder(Params())
     finder.update_obstacles(face, 0.0)
     assert finder.obstacles.shape == (7, 2)
-
-
-# --- a robot turned round: goals along the course, not back the way it came ---------------------
-
-def turned_view(road: AnalyticRoad, s: float) -> tuple[Pose2D, RoadInput]:
-    """The robot on the right-lane centre at middle arc s, turned round, and what its camera
-    reports: points 0.3-2.6 m ahead of it (back along the course), labelled as it sees them: its
-    right border is the course's left one."""
-    lane = road.lane_pose(s)
-    robot = Pose2D(lane.x, lane.y, lane.yaw + math.pi)
-    seen = {"lineRight": W, "lineMiddle": 0.0, "lineLeft": -W, "laneRight": W / 2}
-    arcs = s - np.arange(0.3, 2.6, 0.05)
-    lines = {name: LineInput(True, robot.to_local(road.point(arcs, off))) for name, off in seen.items()}
-    return robot, RoadInput(True, lines, W, W)
-
-
-@pytest.mark.parametrize("name", ["straight", "wide_left", "wide_right"])
-def test_a_robot_turned_round_gets_goals_along_the_course(name: str) -> None:
-    """After driving 1.5 m of the right lane, the robot turns round on the spot: its view's right
-    lane is the course's left lane, the other way. The goal lies on the course's right-lane centre,
-    ahead along the course (min_goal_dist 1 m: the road seen lies behind), heading along it. A
-    PoseFinder that never saw the robot drive keeps the old answer: the course's left lane, backwards."""
-    road = AnalyticRoad(ROADS[name])
-    finder = PoseFinder(Params())
-    for k in range(16):
-        s = 0.1 * k
-        finder.update_road(road.road(road.lane_pose(s), s_robot=s), road.lane_pose(s), 0.1 * k)
-        assert finder.step(road.lane_pose(s), 0.1 * k).goal is not None
-    assert finder.turned_paths == 0
-    robot, view = turned_view(road, 1.5)
-    finder.update_road(view, robot, 1.7)
-    goal = finder.step(robot, 1.75).goal
-    assert finder.turned_paths > 0
-    assert road.lane_distance(goal.x, goal.y) < 0.02
-    s_goal, off_goal = middle_station(road, goal.x, goal.y)
-    # 1 m of right-lane arc is 1 m * r_middle / r_lane of middle-line arc
-    middle_per_lane = 1.0 if road.k == 0 else abs(1 / road.k) / (abs(1 / road.k) + math.copysign(W / 2, road.k))
-    assert s_goal - 1.5 == pytest.approx(middle_per_lane, abs=0.03)
-    assert math.remainder(goal.yaw - road.heading(s_goal), 2 * math.pi) == pytest.approx(0.0, abs=0.02)
-    fresh = PoseFinder(Params())
-    fresh.update_road(view, robot, 1.7)
-    old = fresh.step(robot, 1.75).goal
-    s_old, off_old = middle_station(road, old.x, old.y)
-    assert off_old == pytest.approx(W / 2, abs=0.02) and s_old < 1.5
-    assert fresh.turned_paths == 0
-
-
-def test_travel_direction_follows_forward_driving_only() -> None:
-    """Updated once the robot drove TRAVEL_STEP (0.3 m) forward, by at most MAX_TRAVEL_TURN (60°);
-    backing up or a sharper turn moves the anchor but keeps the direction; a clock jumping back
-    forgets it."""
-    travel = Travel()
-    travel.update(Pose2D(0.0, 0.0, 0.0), 0.0)
-    assert travel.yaw is None
-    travel.update(Pose2D(0.2, 0.2, math.pi / 4), 0.5)
-    assert travel.yaw is None  # 0.28 m
-    travel.update(Pose2D(0.3, 0.3, math.pi / 4), 1.0)
-    assert travel.yaw == pytest.approx(math.pi / 4)
-    travel.update(Pose2D(0.3, -0.1, math.pi / 2), 2.0)  # 0.4 m backwards
-    assert travel.yaw == pytest.approx(math.pi / 4)
-    travel.update(Pose2D(0.6, 0.0, 0.0), 3.0)  # 0.32 m forwards, 27° from the last: taken
-    assert travel.yaw == pytest.approx(math.atan2(0.1, 0.3))
-    travel.update(Pose2D(0.6, -0.4, -math.pi / 2), 4.0)  # 0.4 m forwards, 108° from the last: the anchor only
-    assert travel.yaw == pytest.approx(math.atan2(0.1, 0.3))
-    travel.update(Pose2D(0.9, -0.4, 0.0), 5.0)  # from the moved anchor: 0.3 m along +x
-    assert travel.yaw == pytest.approx(0.0)
-    travel.update(Pose2D(5.0, 5.0, 0.0), 1.0)
-    assert travel.yaw is None
-
-
-def test_a_path_pointing_back_while_the_robot_faces_its_travel_is_dropped() -> None:
-    """Straight road, the robot drove 1 m along +x and faces 40° left of it: of two paths, the one
-    pointing back (a fit gone wrong) is dropped, the goal comes from the other; with only the bad
-    one there is no goal."""
-    robot = Pose2D(1.0, -W / 2, math.radians(40))
-    finder = PoseFinder(Params())
-    for k in range(11):
-        finder.travel.update(Pose2D(0.1 * k, -W / 2, 0.0), 0.1 * k)
-    good = LinePath(Line(0.0, -W / 2, 1.0, 0.0))
-    bad = LinePath(Line(1.0, -W / 2, math.cos(math.radians(100)), math.sin(math.radians(100))))
-    finder.prediction = Prediction((good, bad), "line", ("right", "middle"), 1.0, robot)
-    goal = finder.goal(robot, 1.1)
-    assert finder.turned_paths == 1
-    assert goal.y == pytest.approx(-W / 2) and goal.yaw == pytest.approx(0.0)
-    finder.prediction = Prediction((bad,), "line", ("middle",), 1.0, robot)
-    assert finder.goal(robot, 1.1) is None

@@ -262,70 +262,6 @@ def goal_from_prediction(pred: Prediction, robot: Pose2D, p: Params,
     return goal if goal.finite() else None
 
 
-TRAVEL_STEP = 0.3  # m of forward driving between two updates of the travel direction
-# The most the travel direction turns in one TRAVEL_STEP: a lane of 1.05 m radius turns 16° in 0.3 m. A
-# turned-round robot creeping forward while it turns back must not take the wrong way as its travel.
-MAX_TRAVEL_TURN = math.radians(60.0)
-
-
-@dataclass
-class Travel:
-    """The direction (odom yaw) the robot last drove forward in, from its poses TRAVEL_STEP apart (a
-    step turning more than MAX_TRAVEL_TURN from the last direction moves the anchor only); None until
-    it has driven that far (or after the clock jumped back)."""
-
-    yaw: float | None = None
-    anchor: Pose2D | None = None
-    stamp: float = -math.inf
-
-    def update(self, robot: Pose2D, now: float) -> None:
-        if self.anchor is None or now < self.stamp:
-            self.yaw, self.anchor, self.stamp = None, robot, now
-            return
-        dx, dy = robot.x - self.anchor.x, robot.y - self.anchor.y
-        if math.hypot(dx, dy) < TRAVEL_STEP:
-            return
-        step = math.atan2(dy, dx)
-        forward = dx * math.cos(robot.yaw) + dy * math.sin(robot.yaw) > 0.0  # backing up keeps the direction
-        if forward and (self.yaw is None or abs(wrap_angle(step - self.yaw)) <= MAX_TRAVEL_TURN):
-            self.yaw = step
-        self.anchor, self.stamp = robot, now
-
-
-def along_travel(pred: Prediction, robot: Pose2D, travel_yaw: float | None, p: Params) -> tuple[Prediction, int]:
-    """The prediction without the paths that point back against the travel direction (more than 90°
-    at the robot). When the robot itself is turned round (its heading more than 90° off the travel
-    direction), each such path is replaced by the course's right lane: the camera of a robot turned
-    round sees the road the other way, its right lane is the course's left one, and the course's
-    right lane is one lane width to the right of it, travelled the other way. A robot facing along
-    its travel has such a path from a fit gone wrong (at 45° to the road the detection mislabels the
-    lines): it is dropped. Returns the prediction and how many paths pointed back.
-
-    A robot that turned round while manoeuvring in front of an obstacle drove the course backwards
-    on the other lane (issue 14)."""
-    if travel_yaw is None:
-        return pred, 0
-    reach = pred.reach or (None,) * len(pred.paths)
-    robot_turned = abs(wrap_angle(robot.yaw - travel_yaw)) > math.pi / 2
-    kept: list[tuple[Path, tuple[float, float] | None]] = []
-    turned = 0
-    for pa, r in zip(pred.paths, reach, strict=True):
-        if abs(wrap_angle(pa.goal(robot.x, robot.y, 0.0, math.inf).yaw - travel_yaw)) <= math.pi / 2:
-            kept.append((pa, r))
-            continue
-        turned += 1
-        if not robot_turned:
-            continue
-        course_lane = pa.reversed().offset_right(p.lane_width)
-        if course_lane is not None:  # the farthest point seen now lies behind: goals min_goal_dist ahead
-            kept.append((course_lane, r))
-    if not turned:
-        return pred, 0
-    paths = tuple(pa for pa, _ in kept)
-    return Prediction(paths, pred.method, pred.sources if len(paths) == len(pred.paths) else (), pred.stamp,
-                      pred.fit_pose, tuple(r for _, r in kept) if pred.reach else ()), turned
-
-
 class PoseFinder:
     """Holds the latest prediction and map; `goal` picks map → circle → line; `step` decides per
     timer tick between sending a goal, cancelling the navigator's goal and doing nothing."""
@@ -340,8 +276,6 @@ class PoseFinder:
         self.engaged = False  # goals were issued since the start or the last cancel
         self.obstacles = np.zeros((0, 2))  # the lidar's points in odom
         self.obstacles_stamp = -math.inf
-        self.travel = Travel()
-        self.turned_paths = 0  # paths of the last fitted goal turned to the travel direction (along_travel)
 
     def update_road(self, road: RoadInput, fit_pose: Pose2D, stamp: float) -> Prediction | None:
         pred = predict(road, fit_pose, stamp, self.params)
@@ -376,8 +310,6 @@ class PoseFinder:
         self._forget_future(now)
         if robot is not None and not all(math.isfinite(v) for v in (robot.x, robot.y, robot.yaw)):
             robot = None
-        if robot is not None:
-            self.travel.update(robot, now)
         goal = self.goal(robot, now, odom_to_map) if robot is not None else None
         if goal is not None:
             resumed = not self.engaged
@@ -420,11 +352,8 @@ class PoseFinder:
         odom frame in the map frame (None: no map goal)."""
         p = self.params
         fitted = None
-        self.turned_paths = 0
         if self.prediction_valid(now):
-            pred, self.turned_paths = along_travel(self.prediction, robot, self.travel.yaw, p)
-            if pred.paths:
-                fitted = goal_from_prediction(pred, robot, p, self.fresh_obstacles(now))
+            fitted = goal_from_prediction(self.prediction, robot, p, self.fresh_obstacles(now))
         mapped = self._map_goal(robot, now, odom_to_map)
         return mapped or fitted
 

@@ -143,9 +143,6 @@ class CirclePath:
     def transformed(self, pose: Pose2D) -> CirclePath:
         return CirclePath(transform_circle(self.circle, pose), self.ccw)
 
-    def reversed(self) -> CirclePath:
-        return CirclePath(self.circle, not self.ccw)
-
     def goal(self, x: float, y: float, dist: float, max_angle: float) -> Pose2D:
         """Walk from the projection of (x, y) by min(max_angle, dist / r) around the circle."""
         c = self.circle
@@ -197,10 +194,6 @@ class LinePath:
 
     def transformed(self, pose: Pose2D) -> LinePath:
         return LinePath(transform_line(self.line, pose))
-
-    def reversed(self) -> LinePath:
-        ln = self.line
-        return LinePath(Line(ln.px, ln.py, -ln.dx, -ln.dy))
 
     def goal(self, x: float, y: float, dist: float, max_angle: float = math.inf) -> Pose2D:
         """The point ahead on the line at distance `dist` from (x, y) (its projection plus `dist`

@@ -185,11 +185,6 @@ class PoseFinderNode:
         with self.lock:
             decision = self.finder.step(robot, now.to_sec(), odom_to_map)
             prediction = self.finder.prediction if self.finder.prediction_valid(now.to_sec()) else None
-            turned = self.finder.turned_paths
-        if turned:
-            rospy.logwarn_throttle(WARN_PERIOD, f"posefinder: {turned} path(s) of the road fit point back against "
-                                                f"the direction the robot drove in: turned into the course's right "
-                                                f"lane if the robot is turned round, else dropped")
         if decision.cancel:
             rospy.logwarn(f"posefinder: {decision.reason}; cancelling the goal")
             self.client.cancel_all_goals()
