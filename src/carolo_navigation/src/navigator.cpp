@@ -123,7 +123,9 @@ CycleOutput Navigator::brake(CycleOutput out) {
 
 CycleOutput Navigator::finishingStep(CycleOutput out) {
   out = brake(std::move(out));
-  const bool stopped = isStopped(last_cmd_);
+  // Exactly zero, which braking reaches: snapping a remainder below isStopped's 1e-3 to zero made the
+  // last step acc * dt plus that remainder (navigator_free saw 0.0502 m/s in one 0.1 s cycle).
+  const bool stopped = last_cmd_.v == 0.0 && last_cmd_.omega == 0.0;
   if (pending_result_ && (!report_when_stopped_ || stopped)) {
     out.result = std::move(pending_result_);
     pending_result_.reset();

@@ -335,6 +335,20 @@ TEST_F(NavigatorTest, PreemptionBrakesToStandstillThenReportsPreempted) {
   EXPECT_EQ(controller.compute_calls, computes);
 }
 
+TEST_F(NavigatorTest, BrakingFromASpeedOffTheStepGridNeverStepsBeyondTheLimit) {
+  // 0.2004 m/s is two brake steps and 0.0004: the commands 0.1004, 0.0004, 0 (the remainder is below
+  // 1e-3 but not snapped to zero a step early), each change at most acc_lim_x * dt.
+  controller.wanted = {0.2004, 0.0};
+  const int k = driveAt(0.2004);
+  navigator.cancel();
+  std::vector<double> published{navigator.lastCommand().v};
+  for (int j = 0; j < 10 && navigator.active(); ++j) published.push_back(navigator.cycle(at(k + j), true).command.v);
+  const std::vector<double> expected{0.2004, 0.1004, 0.0004, 0.0};
+  ASSERT_EQ(published.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(published[i], expected[i], kTol) << i;
+  for (size_t i = 1; i < published.size(); ++i) EXPECT_LE(std::abs(published[i] - published[i - 1]), kStepV + kTol);
+}
+
 TEST_F(NavigatorTest, AbortReportsAtOnceThenBrakes) {
   const int k = driveAt(0.2);
   navigator.abort("goal rejected: goal position is not finite");

@@ -192,11 +192,13 @@ class MarkFreeSpaceTest(unittest.TestCase):
         right = ~marking & np.isclose(centres[:, 1], -0.45)
         np.testing.assert_allclose(np.sort(centres[right][:, 0]), [0.5, 1.0, 1.5, 2.0], atol=1e-4)
         np.testing.assert_allclose(radius[right], 0.9 * 0.4, atol=1e-5)
+        # ... and its copies every ClearPointDistance 0.5 m back along the (straight) border, up to the
+        # deployed ObstacleApproach 1.5 m, none before the border's detected start X_MIN
         zones = ~marking & ~right
-        self.assertEqual(int(zones.sum()), 1)
-        self.assertAlmostEqual(centres[zones][0][0], BOX_X, places=3)
-        self.assertAlmostEqual(centres[zones][0][1], -0.45 + 1.2, places=3)
-        self.assertAlmostEqual(radius[zones][0], 1.2, places=5)
+        expected_x = [BOX_X - back for back in (1.5, 1.0, 0.5, 0.0) if BOX_X - back >= X_MIN - 1e-9]
+        np.testing.assert_allclose(np.sort(centres[zones][:, 0]), expected_x, atol=1e-3)
+        np.testing.assert_allclose(centres[zones][:, 1], -0.45 + 1.2, atol=1e-3)
+        np.testing.assert_allclose(radius[zones], 1.2, atol=1e-5)
         self.assertTrue(np.all(min_cost[~marking] == 0))
 
         # Bad inputs: a lost road, then an all-NaN scan; warnings, and the node keeps publishing.

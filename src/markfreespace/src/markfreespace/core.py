@@ -284,7 +284,7 @@ def approach_zones(zones: np.ndarray, right: Line, params: Params) -> np.ndarray
     for zone, k in zip(zones, nearest, strict=True):
         lateral = float(np.dot(zone - border[k], right.left_normal(border[k:k + 1, 0])[0]))
         s = arc[k] - back
-        s = s[s >= 0.0]
+        s = np.maximum(s[s >= -1e-6], 0.0)  # a copy at the border's start survives the arc's rounding
         x = np.interp(s, arc, border[:, 0])
         copies.append(np.column_stack([x, right.y(x)]) + right.left_normal(x) * lateral)
     return np.vstack(copies) if copies else np.zeros((0, 2))
