@@ -71,10 +71,14 @@ bool GridPlanner::traversable(const CostGridView& grid, int cell, int start_cell
   return stepCost(grid.costs[cell]) >= 0.0;
 }
 
-double GridPlanner::edgeWeight(const CostGridView& grid, int a, int b) const {
+double GridPlanner::cellStep(const CostGridView& grid, int cell) const {
   // The start cell counts as free whatever the costmap says: the robot is there.
-  const double sa = a == start_cell_ ? params_.neutral_cost : stepCost(grid.costs[a]);
-  const double sb = b == start_cell_ ? params_.neutral_cost : stepCost(grid.costs[b]);
+  return cell == start_cell_ ? params_.neutral_cost : step_cost_[grid.costs[cell]];
+}
+
+double GridPlanner::edgeWeight(const CostGridView& grid, int a, int b) const {
+  const double sa = cellStep(grid, a);
+  const double sb = cellStep(grid, b);
   if (sa < 0.0 || sb < 0.0) return -1.0;
   const int dx = std::abs(a % grid.width - b % grid.width);
   const int dy = std::abs(a / grid.width - b / grid.width);
@@ -278,8 +282,10 @@ PlanResult GridPlanner::plan(const CostGridView& grid, const Pose2D& start, cons
   }
   result.status = exact ? PlanStatus::kOk : PlanStatus::kOkWithinTolerance;
   result.cells = extract(start_cell, target);
+  std::vector<double> along(result.cells.size(), 0.0);  // cost from the start to each cell of the path
   for (size_t i = 1; i < result.cells.size(); ++i)
-    result.cost += edgeWeight(grid, result.cells[i - 1], result.cells[i]);
+    along[i] = along[i - 1] + edgeWeight(grid, result.cells[i - 1], result.cells[i]);
+  result.cost = along.back();
   if (params_.use_grid_path) {
     result.poses.reserve(result.cells.size());
     for (const int c : result.cells) {
@@ -288,7 +294,7 @@ PlanResult GridPlanner::plan(const CostGridView& grid, const Pose2D& start, cons
       result.poses.push_back(p);
     }
   } else {
-    result.poses = shortcut(grid, result.cells);
+    result.poses = shortcut(grid, result.cells, along);
   }
   result.poses.front().x = start.x;
   result.poses.front().y = start.y;
@@ -313,10 +319,7 @@ double GridPlanner::segmentCost(const CostGridView& grid, int a, int b) const {
   const double inf = std::numeric_limits<double>::infinity();
   const double t_dx = dx != 0 ? 1.0 / std::abs(dx) : inf, t_dy = dy != 0 ? 1.0 / std::abs(dy) : inf;
   double t_x = 0.5 * t_dx, t_y = 0.5 * t_dy, t = 0.0, cost = 0.0;
-  auto step = [&](int cx, int cy) {
-    const int cell = grid.index(cx, cy);
-    return cell == start_cell_ ? params_.neutral_cost : step_cost_[grid.costs[cell]];
-  };
+  auto step = [&](int cx, int cy) { return cellStep(grid, grid.index(cx, cy)); };
   while (true) {
     const double here = step(x, y);
     if (here < 0.0) return -1.0;
@@ -340,13 +343,12 @@ double GridPlanner::segmentCost(const CostGridView& grid, int a, int b) const {
   }
 }
 
-std::vector<Pose2D> GridPlanner::shortcut(const CostGridView& grid, const std::vector<int>& cells) const {
+std::vector<Pose2D> GridPlanner::shortcut(const CostGridView& grid, const std::vector<int>& cells,
+                                          const std::vector<double>& along) const {
   // The grid path turns only in steps of 45 degrees: a lane change became a 45-degree diagonal between
   // two straights, which the local planner, following the plan, drove at speed as a swerve (issue 14).
   // A straight stretch that costs no more keeps the plan's preference of cheap cells.
   const size_t n = cells.size();
-  std::vector<double> along(n, 0.0);
-  for (size_t i = 1; i < n; ++i) along[i] = along[i - 1] + std::max(edgeWeight(grid, cells[i - 1], cells[i]), 0.0);
   auto centre = [&](int cell) {
     Pose2D p;
     grid.mapToWorld(cell % grid.width, cell / grid.width, p.x, p.y);

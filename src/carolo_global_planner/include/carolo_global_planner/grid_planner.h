@@ -88,8 +88,11 @@ class GridPlanner {
   std::vector<int> extract(int start_cell, int goal_cell) const;
   // The cells' path with every stretch replaced by the straight segment between its ends wherever that
   // segment costs no more (sampled every half cell, the same step costs) and crosses no blocked cell;
-  // poses about one cell apart.
-  std::vector<Pose2D> shortcut(const carolo_nav_core::CostGridView& grid, const std::vector<int>& cells) const;
+  // poses about one cell apart. along: the path's cost from its start to each cell.
+  std::vector<Pose2D> shortcut(const carolo_nav_core::CostGridView& grid, const std::vector<int>& cells,
+                               const std::vector<double>& along) const;
+  // Step cost of a cell in the search graph: the start cell as free, negative when blocked.
+  double cellStep(const carolo_nav_core::CostGridView& grid, int cell) const;
   // Cost of the straight segment between the centres of cells a and b; negative when it crosses a blocked cell.
   double segmentCost(const carolo_nav_core::CostGridView& grid, int a, int b) const;
   void smooth(const carolo_nav_core::CostGridView& grid, std::vector<Pose2D>& poses) const;
